@@ -1,0 +1,80 @@
+#pragma once
+// Physical material parameters as the user gives them, and the per-pair contact
+// parameters the kernel derives from them (style-anchors 2 and 4).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace runout::core {
+
+/// Normal/tangential contact law.
+enum class ContactLaw : std::uint8_t {
+  /// PFC2D 'linear' (paper eqs. 4-5): kn = A*E*/L with A = 2*min(R1,R2)*t, t = 1 m,
+  /// L = R1 + R2 (ball-ball) or L = R (ball-wall); ks = kn/kratio; incremental shear force
+  /// capped at fric*Fn; dashpots from critical damping ratios; no tension in the spring.
+  Linear,
+  /// LAMMPS 'gran/hooke/history' (and 'granular hooke + linear_history'): constant kn, kt;
+  /// damping force m_eff*gamma*v; Coulomb cap on the total normal force. For benchmarking
+  /// against LAMMPS with the same physics.
+  Hooke,
+};
+
+struct Material {
+  std::string name = "default";
+  double density = 2650.0;   ///< particle density [kg/m^3] (mass per unit thickness rho*pi*r^2)
+  // ContactLaw::Linear
+  double emod = 1e8;         ///< effective modulus E* [Pa]
+  double kratio = 2.0;       ///< normal-to-shear stiffness ratio kn/ks [-]
+  double dp_nratio = 0.0;    ///< normal critical damping ratio [-]
+  double dp_sratio = 0.0;    ///< shear critical damping ratio [-]
+  // ContactLaw::Hooke
+  double kn = 0.0;           ///< normal stiffness [N/m]
+  double kt = 0.0;           ///< tangential stiffness [N/m]
+  double gamma_n = 0.0;      ///< normal damping rate, F = m_eff*gamma_n*v_n [1/s]
+  double gamma_t = 0.0;      ///< tangential damping rate [1/s]
+  double kroll = 0.0;        ///< rolling stiffness as LAMMPS 'rolling sds' [N/m]
+  // both laws
+  double fric = 0.5;         ///< Coulomb friction coefficient [-]
+  double rr_fric = 0.0;      ///< rolling friction coefficient mu_r (eqs. 6-7); 0 = no rolling resistance
+};
+
+/// Contact parameters of one material pair, precomputed for the kernel.
+struct PairParams {
+  double emod = 0.0;         ///< Linear: effective modulus [Pa]
+  double inv_kratio = 0.5;   ///< Linear: ks/kn [-]
+  double two_beta_n = 0.0;   ///< Linear: 2*dp_nratio [-]
+  double two_beta_s = 0.0;   ///< Linear: 2*dp_sratio [-]
+  double kn = 0.0;           ///< Hooke: [N/m]
+  double kt = 0.0;           ///< Hooke: [N/m]
+  double gamma_n = 0.0;      ///< Hooke: [1/s]
+  double gamma_t = 0.0;      ///< Hooke: [1/s]
+  double kroll = 0.0;        ///< Hooke: rolling stiffness [N/m]
+  double fric = 0.0;         ///< [-]
+  double rr_fric = 0.0;      ///< [-]
+};
+
+/// Materials and the symmetric table of their pair parameters. Unlike pairs combine as
+/// PFC's property inheritance does for stiffness (series springs: harmonic mean of E*, kn,
+/// kt), take the smaller friction coefficients and the mean damping.
+class MaterialTable {
+ public:
+  /// Adds a material; returns its index. Throws InputError on a non-physical value.
+  std::uint16_t add(const Material& m);
+  [[nodiscard]] std::size_t size() const { return materials_.size(); }
+  [[nodiscard]] const Material& operator[](std::size_t i) const { return materials_[i]; }
+  [[nodiscard]] const PairParams& pair(std::size_t a, std::size_t b) const {
+    return pairs_[a * materials_.size() + b];
+  }
+  [[nodiscard]] const std::vector<PairParams>& pairs() const { return pairs_; }
+  [[nodiscard]] bool any_rolling() const;
+
+ private:
+  void rebuild_pairs();
+  std::vector<Material> materials_;
+  std::vector<PairParams> pairs_;
+};
+
+/// Checks a material for the given law; throws InputError naming the field and value.
+void validate(const Material& m, ContactLaw law);
+
+}  // namespace runout::core

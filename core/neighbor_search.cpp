@@ -1,0 +1,309 @@
+// Neighbour search for Simulation: a cell grid with a Verlet skin. Pairs closer than
+// R_i + R_j + skin are listed once (row i holds j > i); wall features closer than R + skin
+// are listed per particle. Contact history is carried over from the previous lists.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/simulation.hpp"
+
+namespace runout::core {
+
+namespace {
+
+struct Grid {
+  double x0 = 0.0, y0 = 0.0, h = 1.0;
+  std::int64_t nx = 1, ny = 1;
+  [[nodiscard]] std::int64_t cx(double x) const {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - x0) / h), 0, nx - 1);
+  }
+  [[nodiscard]] std::int64_t cy(double y) const {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - y0) / h), 0, ny - 1);
+  }
+};
+
+// A grid over [xmin, xmax] x [ymin, ymax] with cells of at least h and at most max_cells.
+Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std::size_t max_cells) {
+  Grid g;
+  g.x0 = xmin;
+  g.y0 = ymin;
+  const double wx = std::max(xmax - xmin, 0.0), wy = std::max(ymax - ymin, 0.0);
+  g.h = h;
+  // Widen the cells when the box is sparse, so the grid never exhausts memory.
+  while ((wx / g.h + 1.0) * (wy / g.h + 1.0) > static_cast<double>(max_cells)) g.h *= 2.0;
+  g.nx = static_cast<std::int64_t>(wx / g.h) + 1;
+  g.ny = static_cast<std::int64_t>(wy / g.h) + 1;
+  return g;
+}
+
+}  // namespace
+
+void Simulation::build_wall_grid() {
+  wg_start_.assign(1, 0);
+  wg_seg_.clear();
+  wg_nx_ = wg_ny_ = 0;
+  const std::size_t nv = w_.vertex_count();
+  if (nv == 0) return;
+  const double reach = r_max_ + skin_;  // a segment is a candidate within this distance
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
+  double xmax = -xmin, ymax = -xmin;
+  for (std::size_t k = 0; k < nv; ++k) {
+    xmin = std::min(xmin, w_.vx[k]);
+    xmax = std::max(xmax, w_.vx[k]);
+    ymin = std::min(ymin, w_.vy[k]);
+    ymax = std::max(ymax, w_.vy[k]);
+  }
+  const Grid g = make_grid(xmin - reach, xmax + reach, ymin - reach, ymax + reach,
+                           2.0 * reach, std::max<std::size_t>(4 * p_.size(), 1 << 16));
+  wg_x0_ = g.x0;
+  wg_y0_ = g.y0;
+  wg_h_ = g.h;
+  wg_nx_ = static_cast<int>(g.nx);
+  wg_ny_ = static_cast<int>(g.ny);
+  // Register each segment, in pieces no longer than a cell, in every cell its reach touches.
+  std::vector<std::pair<std::int64_t, std::int32_t>> entries;
+  for (std::int32_t k = 0; k + 1 < static_cast<std::int32_t>(nv); ++k) {
+    if (!w_.has_segment(k)) continue;
+    const double ax = w_.vx[k], ay = w_.vy[k], bx = w_.vx[k + 1], by = w_.vy[k + 1];
+    const double len = std::hypot(bx - ax, by - ay);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / g.h)));
+    for (int s = 0; s < pieces; ++s) {
+      const double t0 = static_cast<double>(s) / pieces, t1 = static_cast<double>(s + 1) / pieces;
+      const double px0 = ax + t0 * (bx - ax), py0 = ay + t0 * (by - ay);
+      const double px1 = ax + t1 * (bx - ax), py1 = ay + t1 * (by - ay);
+      const auto cx0 = g.cx(std::min(px0, px1) - reach), cx1 = g.cx(std::max(px0, px1) + reach);
+      const auto cy0 = g.cy(std::min(py0, py1) - reach), cy1 = g.cy(std::max(py0, py1) + reach);
+      for (auto cy = cy0; cy <= cy1; ++cy)
+        for (auto cx = cx0; cx <= cx1; ++cx) entries.emplace_back(cy * g.nx + cx, k);
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
+  wg_start_.assign(ncell + 1, 0);
+  for (const auto& e : entries) ++wg_start_[e.first + 1];
+  std::partial_sum(wg_start_.begin(), wg_start_.end(), wg_start_.begin());
+  wg_seg_.resize(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) wg_seg_[k] = entries[k].second;
+}
+
+void Simulation::rebuild() {
+  const std::size_t n = p_.size();
+  ++stats_.rebuilds;
+
+  // 1. Bin particles into cells of size >= 2 r_max + skin: every listed pair lies in
+  //    neighbouring cells.
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, p_.x[i]);
+    xmax = std::max(xmax, p_.x[i]);
+    ymin = std::min(ymin, p_.y[i]);
+    ymax = std::max(ymax, p_.y[i]);
+  }
+  if (n == 0) xmin = xmax = ymin = ymax = 0.0;
+  const Grid g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_,
+                           std::max<std::size_t>(2 * n, 64));
+  const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
+  std::vector<std::uint32_t> cell_of(n);
+  std::vector<std::uint32_t> cell_start(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of[i] = static_cast<std::uint32_t>(g.cy(p_.y[i]) * g.nx + g.cx(p_.x[i]));
+    ++cell_start[cell_of[i] + 1];
+  }
+  std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
+  std::vector<std::uint32_t> sorted(n);  // particle indices in cell order
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  // 2. Optionally re-order the particles in cell order for cache locality. new_index maps
+  //    an index of the previous lists to the current one.
+  std::vector<std::uint32_t> new_index(n);
+  std::iota(new_index.begin(), new_index.end(), 0u);
+  std::vector<std::uint32_t> old_index = new_index;  // current index -> previous index
+  const bool reorder = s_.reorder_every > 0 &&
+                       (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
+  if (reorder) {
+    p_.reorder(sorted);
+    old_index = sorted;
+    for (std::size_t k = 0; k < n; ++k) new_index[sorted[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < n; ++k)
+      cell_of[k] = static_cast<std::uint32_t>(g.cy(p_.y[k]) * g.nx + g.cx(p_.x[k]));
+    std::iota(sorted.begin(), sorted.end(), 0u);
+  }
+
+  // 3. Previous pair history, keyed by (lo, hi) in current indices and bucketed by lo.
+  const bool had_lists = pairs_.row_start.size() == n + 1;
+  std::vector<std::uint32_t> ob_start(n + 1, 0), ob_j;
+  std::vector<double> ob_t, ob_r;
+  if (had_lists) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q)
+        if (pairs_.hist_t[q] != 0.0 || (rolling_ && pairs_.hist_r[q] != 0.0)) {
+          const std::uint32_t lo = std::min(new_index[i], new_index[pairs_.j[q]]);
+          ++ob_start[lo + 1];
+          ++kept;
+        }
+    std::partial_sum(ob_start.begin(), ob_start.end(), ob_start.begin());
+    ob_j.resize(kept);
+    ob_t.resize(kept);
+    if (rolling_) ob_r.resize(kept);
+    std::vector<std::uint32_t> fill(ob_start.begin(), ob_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q)
+        if (pairs_.hist_t[q] != 0.0 || (rolling_ && pairs_.hist_r[q] != 0.0)) {
+          const std::uint32_t a = new_index[i], b = new_index[pairs_.j[q]];
+          const std::uint32_t slot = fill[std::min(a, b)]++;
+          ob_j[slot] = std::max(a, b);
+          ob_t[slot] = pairs_.hist_t[q];
+          if (rolling_) ob_r[slot] = pairs_.hist_r[q];
+        }
+  }
+
+  // 4. New half list: each thread scans a contiguous range of rows into its own buffer;
+  //    the buffers are joined in thread order, so the list does not depend on the count.
+  PairList next;
+  next.row_start.assign(n + 1, 0);
+  const int nthreads = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> buf_j(nthreads);
+  std::vector<std::vector<double>> buf_t(nthreads), buf_r(nthreads);
+  std::vector<std::size_t> buf_offset(nthreads + 1, 0);
+  const double skin = skin_;
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
+    auto& bj = buf_j[t];
+    auto& bt = buf_t[t];
+    auto& br = buf_r[t];
+    bj.reserve((i1 - i0) * 4);
+    std::vector<std::uint32_t> row;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
+      const std::int64_t cxi = cell_of[i] % g.nx, cyi = cell_of[i] / g.nx;
+      row.clear();
+      for (std::int64_t cy = std::max<std::int64_t>(cyi - 1, 0); cy <= std::min(cyi + 1, g.ny - 1); ++cy)
+        for (std::int64_t cx = std::max<std::int64_t>(cxi - 1, 0); cx <= std::min(cxi + 1, g.nx - 1); ++cx) {
+          const std::size_t c = static_cast<std::size_t>(cy * g.nx + cx);
+          for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
+            const std::uint32_t j = sorted[s];
+            if (j <= i) continue;
+            const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
+            const double cut = ri + p_.radius[j] + skin;
+            if (dx * dx + dy * dy < cut * cut) row.push_back(j);
+          }
+        }
+      std::sort(row.begin(), row.end());
+      next.row_start[i + 1] = static_cast<std::uint32_t>(row.size());
+      for (const std::uint32_t j : row) {
+        double ht = 0.0, hr = 0.0;
+        if (had_lists)
+          for (std::uint32_t o = ob_start[i]; o < ob_start[i + 1]; ++o)
+            if (ob_j[o] == j) {
+              ht = ob_t[o];
+              if (rolling_) hr = ob_r[o];
+              break;
+            }
+        bj.push_back(j);
+        bt.push_back(ht);
+        if (rolling_) br.push_back(hr);
+      }
+    }
+  }
+  for (int t = 0; t < nthreads; ++t) buf_offset[t + 1] = buf_offset[t] + buf_j[t].size();
+  const std::size_t np = buf_offset[nthreads];
+  std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
+  next.j.resize(np);
+  next.hist_t.resize(np);
+  if (rolling_) next.hist_r.resize(np);
+  for (int t = 0; t < nthreads; ++t) {
+    std::copy(buf_j[t].begin(), buf_j[t].end(), next.j.begin() + buf_offset[t]);
+    std::copy(buf_t[t].begin(), buf_t[t].end(), next.hist_t.begin() + buf_offset[t]);
+    if (rolling_) std::copy(buf_r[t].begin(), buf_r[t].end(), next.hist_r.begin() + buf_offset[t]);
+  }
+  buf_j.clear();
+  buf_t.clear();
+  buf_r.clear();
+  next.out_fx.assign(np, 0.0);
+  next.out_fy.assign(np, 0.0);
+  next.out_mj.assign(np, 0.0);
+  // Column index: the pairs in which each particle is j, in pair order.
+  next.col_start.assign(n + 1, 0);
+  for (std::size_t q = 0; q < np; ++q) ++next.col_start[next.j[q] + 1];
+  std::partial_sum(next.col_start.begin(), next.col_start.end(), next.col_start.begin());
+  next.col_pair.resize(np);
+  {
+    std::vector<std::uint32_t> fill(next.col_start.begin(), next.col_start.end() - 1);
+    for (std::size_t q = 0; q < np; ++q) next.col_pair[fill[next.j[q]]++] = static_cast<std::uint32_t>(q);
+  }
+  pairs_ = std::move(next);
+
+  // 5. Wall candidates, with history carried over by feature.
+  build_wall_grid();
+  WallList wnext;
+  wnext.start.assign(n + 1, 0);
+  const bool had_walls = wc_.start.size() == n + 1;
+  if (wg_nx_ > 0) {
+    const Grid wg{wg_x0_, wg_y0_, wg_h_, wg_nx_, wg_ny_};
+    std::vector<std::int32_t> feats;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = p_.x[i], yi = p_.y[i];
+      const double reach = p_.radius[i] + skin_;
+      feats.clear();
+      const double fx = (xi - wg.x0) / wg.h, fy = (yi - wg.y0) / wg.h;
+      if (fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(wg.nx) && fy < static_cast<double>(wg.ny)) {
+        const std::size_t c = static_cast<std::size_t>(wg.cy(yi) * wg.nx + wg.cx(xi));
+        for (std::uint32_t s = wg_start_[c]; s < wg_start_[c + 1]; ++s) {
+          const std::int32_t k = wg_seg_[s];
+          const double ax = w_.vx[k], ay = w_.vy[k];
+          const double ex = w_.vx[k + 1] - ax, ey = w_.vy[k + 1] - ay;
+          const double t = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+          const double dx = ax + t * ex - xi, dy = ay + t * ey - yi;
+          if (dx * dx + dy * dy >= reach * reach) continue;
+          feats.push_back(vertex_feature(k));
+          feats.push_back(segment_feature(k));
+          feats.push_back(vertex_feature(k + 1));
+        }
+      }
+      std::sort(feats.begin(), feats.end());
+      feats.erase(std::unique(feats.begin(), feats.end()), feats.end());
+      wnext.start[i + 1] = wnext.start[i] + static_cast<std::uint32_t>(feats.size());
+      const std::uint32_t o = old_index[i];
+      for (const std::int32_t f : feats) {
+        double ht = 0.0, hr = 0.0;
+        std::uint8_t touching = 0;
+        if (had_walls)
+          for (std::uint32_t q = wc_.start[o]; q < wc_.start[o + 1]; ++q)
+            if (wc_.feature[q] == f) {
+              ht = wc_.hist_t[q];
+              if (rolling_) hr = wc_.hist_r[q];
+              touching = wc_.touching[q];
+              break;
+            }
+        wnext.feature.push_back(f);
+        wnext.hist_t.push_back(ht);
+        if (rolling_) wnext.hist_r.push_back(hr);
+        wnext.touching.push_back(touching);
+      }
+    }
+  }
+  wc_ = std::move(wnext);
+
+  x0_ = p_.x;
+  y0_ = p_.y;
+  max_disp_ = 0.0;
+  wall_shift_ = 0.0;
+  needs_rebuild_ = false;
+  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_})
+    v->resize(nb, 0.0);
+}
+
+}  // namespace runout::core

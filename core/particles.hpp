@@ -1,0 +1,42 @@
+#pragma once
+// Particle state as one contiguous array per property (structure of arrays).
+// Disks of unit thickness, PFC2D convention: m = rho*pi*r^2, I = 0.5*m*r^2.
+#include <cstdint>
+#include <vector>
+
+namespace runout::core {
+
+struct Particles {
+  std::vector<double> x, y;        ///< centre position [m]
+  std::vector<double> vx, vy;      ///< velocity [m/s]
+  std::vector<double> omega;       ///< angular velocity, counter-clockwise positive [rad/s]
+  std::vector<double> fx, fy;      ///< resultant force at the last evaluation, gravity excluded [N]
+  std::vector<double> moment;      ///< resultant moment at the last evaluation [N m]
+  std::vector<double> radius;      ///< [m]
+  std::vector<double> mass;        ///< per unit thickness [kg]
+  std::vector<double> inv_mass;    ///< 1/mass, 0 for a fixed particle [1/kg]
+  std::vector<double> inv_inertia; ///< 1/I, 0 for a fixed particle [1/(kg m^2)]
+  std::vector<std::uint16_t> material;  ///< index into the material table
+  std::vector<std::uint32_t> id;   ///< stable identifier; the kernel may reorder particles
+
+  [[nodiscard]] std::size_t size() const { return x.size(); }
+
+  /// Appends a disk of radius r [m] and density rho [kg/m^3] (mass per unit thickness
+  /// rho*pi*r^2). Returns its id (the index it had when added).
+  std::uint32_t add(double px, double py, double r, double rho, std::uint16_t mat = 0);
+
+  /// Makes particle i immovable (infinite mass and inertia); its velocity is kept.
+  void fix(std::size_t i);
+
+  /// Applies a permutation: new index k holds what was at old index order[k].
+  void reorder(const std::vector<std::uint32_t>& order);
+
+  void reserve(std::size_t n);
+};
+
+/// Disk mass per unit thickness [kg]: m = rho*pi*r^2 (PFC2D, t = 1 m).
+double disk_mass(double rho, double r);
+/// Disk moment of inertia per unit thickness [kg m^2]: I = 0.5*m*r^2.
+double disk_inertia(double mass, double r);
+
+}  // namespace runout::core

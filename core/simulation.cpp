@@ -1,0 +1,633 @@
+#include "core/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "core/contact_hooke.hpp"
+#include "core/contact_linear.hpp"
+#include "core/contact_rolling.hpp"
+#include "core/error.hpp"
+
+namespace runout::core {
+
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::size_t block_count(std::size_t n) { return (n + Simulation::kBlock - 1) / Simulation::kBlock; }
+
+double sum_blocks(std::vector<double>& blk) {
+  double s = 0.0;
+  for (double v : blk) s += v;
+  std::fill(blk.begin(), blk.end(), 0.0);
+  return s;
+}
+
+// Dispatch of the contact law's pure functions.
+template <ContactLaw L, bool E>
+inline ContactForce law_force(const PairParams& pp, const ContactKinematics& k, double& hist,
+                              double dt) {
+  if constexpr (L == ContactLaw::Linear) return linear::force<E>(pp, k, hist, dt);
+  else return hooke::force<E>(pp, k, hist, dt);
+}
+
+template <ContactLaw L>
+inline double law_strain(const PairParams& pp, const ContactKinematics& k, double hist) {
+  if constexpr (L == ContactLaw::Linear) return linear::strain_energy(pp, k, hist);
+  else return hooke::strain_energy(pp, k, hist);
+}
+
+template <ContactLaw L>
+inline double law_kr(const PairParams& pp, const ContactKinematics& k) {
+  if constexpr (L == ContactLaw::Linear) return linear::rolling_stiffness(pp, k);
+  else return hooke::rolling_stiffness(pp, k);
+}
+
+// Normal force the rolling limit uses: the elastic part (PFC rrlinear) for Linear, the
+// total normal force for Hooke (LAMMPS granular, see docs/lammps-laws.md).
+template <ContactLaw L>
+inline double rolling_fn(const PairParams& pp, const ContactKinematics& k, const ContactForce& c) {
+  if constexpr (L == ContactLaw::Linear) return linear::normal_stiffness(pp, k) * k.overlap;
+  else return std::abs(c.fn);
+}
+
+// Lever arm from a centre to the contact point: PFC places the contact point in the middle
+// of the overlap; LAMMPS uses the radius.
+template <ContactLaw L>
+inline double lever_arm(double r, double overlap) {
+  if constexpr (L == ContactLaw::Linear) return r - 0.5 * overlap;
+  else return r;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Construction and validation
+
+double stable_time_step(const Particles& p, const Walls& w, const MaterialTable& mat,
+                        ContactLaw law) {
+  const std::size_t nm = mat.size();
+  std::vector<bool> used(nm, false), wall_used(nm, false);
+  for (auto m : p.material) used[m] = true;
+  for (auto m : w.material) wall_used[m] = true;
+  // Stiffest normal, shear and rolling-force stiffness per particle material.
+  std::vector<double> kn_max(nm, 0.0), ks_max(nm, 0.0), kroll_max(nm, 0.0);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) {
+      if (!used[b] && !wall_used[b]) continue;
+      const PairParams& pp = mat.pair(a, b);
+      double kn = 0.0, ks = 0.0;
+      if (law == ContactLaw::Linear) {
+        // kn = 2 E* min(R1,R2)/(R1+R2) <= E* between disks; 2 E* against a wall (L = R).
+        const double factor = wall_used[b] ? 2.0 : 1.0;
+        kn = factor * pp.emod;
+        ks = kn * pp.inv_kratio;
+      } else {
+        kn = pp.kn;
+        ks = pp.kt;
+      }
+      kn_max[a] = std::max(kn_max[a], kn);
+      ks_max[a] = std::max(ks_max[a], ks);
+      if (pp.rr_fric > 0.0)
+        kroll_max[a] = std::max(kroll_max[a], law == ContactLaw::Linear ? ks : pp.kroll);
+    }
+  constexpr double kContacts = 6.0;
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0) continue;
+    const auto m = p.material[i];
+    const double r = p.radius[i];
+    const double k_tran = kContacts * kn_max[m];
+    // Rolling stiffness kr = k R^2 with R <= r (the wall case).
+    const double k_rot = kContacts * (ks_max[m] + kroll_max[m]) * r * r;
+    if (k_tran > 0.0) dt = std::min(dt, std::sqrt(p.mass[i] / k_tran));
+    if (k_rot > 0.0) dt = std::min(dt, std::sqrt(disk_inertia(p.mass[i], r) / k_rot));
+  }
+  return dt;
+}
+
+Simulation::Simulation(Particles particles, Walls walls, MaterialTable materials,
+                       Settings settings)
+    : p_(std::move(particles)), w_(std::move(walls)), mat_(std::move(materials)), s_(settings) {
+  if (mat_.size() == 0) throw InputError("no material defined");
+  for (std::size_t m = 0; m < mat_.size(); ++m) validate(mat_[m], s_.law);
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string who = "particle " + std::to_string(p_.id[i]);
+    if (!(std::isfinite(p_.x[i]) && std::isfinite(p_.y[i])))
+      throw InputError(who + ": position (" + num(p_.x[i]) + ", " + num(p_.y[i]) +
+                       ") is not finite");
+    if (!(std::isfinite(p_.vx[i]) && std::isfinite(p_.vy[i]) && std::isfinite(p_.omega[i])))
+      throw InputError(who + ": velocity or spin is not finite");
+    if (!(std::isfinite(p_.radius[i]) && p_.radius[i] > 0.0))
+      throw InputError(who + ": radius " + num(p_.radius[i]) + " m is invalid; need > 0");
+    if (!(std::isfinite(p_.mass[i]) && p_.mass[i] > 0.0))
+      throw InputError(who + ": mass " + num(p_.mass[i]) +
+                       " kg is invalid; need a density > 0");
+    if (p_.material[i] >= mat_.size())
+      throw InputError(who + ": material index " + std::to_string(p_.material[i]) +
+                       " is undefined; " + std::to_string(mat_.size()) + " materials exist");
+    r_max_ = std::max(r_max_, p_.radius[i]);
+  }
+  for (int k = 0; k < w_.polyline_count(); ++k)
+    if (w_.material[k] >= mat_.size())
+      throw InputError("wall " + std::to_string(k) + ": material index " +
+                       std::to_string(w_.material[k]) + " is undefined");
+  if (!(s_.local_damping >= 0.0 && s_.local_damping < 1.0))
+    throw InputError("local_damping = " + num(s_.local_damping) + " is invalid; need 0 <= alpha < 1");
+  if (!(std::isfinite(s_.gravity_x) && std::isfinite(s_.gravity_y)))
+    throw InputError("gravity is not finite");
+  if (s_.skin < 0.0 || !std::isfinite(s_.skin))
+    throw InputError("skin = " + num(s_.skin) + " m is invalid; need >= 0 (0 = automatic)");
+  skin_ = s_.skin > 0.0 ? s_.skin : 0.2 * std::max(r_max_, 1e-12);
+  rolling_ = mat_.any_rolling();
+
+  dt_crit_ = stable_time_step(p_, w_, mat_, s_.law);
+  if (!(s_.dt >= 0.0) || !std::isfinite(s_.dt))
+    throw InputError("time step dt = " + num(s_.dt) + " s is invalid; need >= 0 (0 = automatic)");
+  if (s_.dt > 0.0) {
+    if (s_.dt > dt_crit_)
+      throw InputError("time step dt = " + num(s_.dt) + " s is above the stable limit " +
+                       num(dt_crit_) +
+                       " s (sqrt(m/k) of the lightest disk and stiffest contact, PFC2D "
+                       "estimate with 6 contacts); use dt <= " + num(dt_crit_) +
+                       " s, or dt = 0 for " + num(s_.dt_safety) + " x the limit");
+    dt_ = s_.dt;
+  } else {
+    if (!(s_.dt_safety > 0.0 && s_.dt_safety <= 1.0))
+      throw InputError("dt_safety = " + num(s_.dt_safety) + " is invalid; need 0 < f <= 1");
+    dt_ = std::isfinite(dt_crit_) ? s_.dt_safety * dt_crit_ : 1e-4;
+  }
+  wall_fx_.assign(w_.polyline_count(), 0.0);
+  wall_fy_.assign(w_.polyline_count(), 0.0);
+
+  // Initial overlaps beyond the tolerance are refused: they would release spurious energy.
+  rebuild();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
+      const std::uint32_t j = pairs_.j[q];
+      const double d = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
+      const double ov = p_.radius[i] + p_.radius[j] - d;
+      const double rmin = std::min(p_.radius[i], p_.radius[j]);
+      if (ov > s_.max_initial_overlap * rmin)
+        throw InputError("particles " + std::to_string(p_.id[i]) + " and " +
+                         std::to_string(p_.id[j]) + " overlap by " + num(ov) + " m (" +
+                         num(100.0 * ov / rmin) + " % of the smaller radius); the limit is " +
+                         num(100.0 * s_.max_initial_overlap) +
+                         " %: separate them or raise max_initial_overlap");
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t q = wc_.start[i]; q < wc_.start[i + 1]; ++q) {
+      double cx, cy;
+      if (!closest_point(w_, wc_.feature[q], p_.x[i], p_.y[i], cx, cy)) continue;
+      const double ov = p_.radius[i] - std::hypot(cx - p_.x[i], cy - p_.y[i]);
+      if (ov > s_.max_initial_overlap * p_.radius[i])
+        throw InputError("particle " + std::to_string(p_.id[i]) + " overlaps wall " +
+                         std::to_string(w_.polyline[wc_.feature[q] >> 1]) + " by " + num(ov) +
+                         " m; the limit is " + num(100.0 * s_.max_initial_overlap) +
+                         " % of its radius");
+    }
+}
+
+void Simulation::set_wall_velocity(int k, double vx, double vy) {
+  if (k < 0 || k >= w_.polyline_count())
+    throw InputError("wall " + std::to_string(k) + " does not exist");
+  w_.velocity_x[k] = vx;
+  w_.velocity_y[k] = vy;
+}
+
+void Simulation::set_gravity(double gx, double gy) {
+  s_.gravity_x = gx;
+  s_.gravity_y = gy;
+}
+
+void Simulation::wall_force(int k, double& fx, double& fy) const {
+  fx = wall_fx_.at(k);
+  fy = wall_fy_.at(k);
+}
+
+// ---------------------------------------------------------------------------------------
+// Time loop
+
+void Simulation::step() {
+  const bool e = s_.track_energy;
+  if (s_.law == ContactLaw::Linear) {
+    if (rolling_) e ? step_impl<ContactLaw::Linear, true, true>() : step_impl<ContactLaw::Linear, true, false>();
+    else e ? step_impl<ContactLaw::Linear, false, true>() : step_impl<ContactLaw::Linear, false, false>();
+  } else {
+    if (rolling_) e ? step_impl<ContactLaw::Hooke, true, true>() : step_impl<ContactLaw::Hooke, true, false>();
+    else e ? step_impl<ContactLaw::Hooke, false, true>() : step_impl<ContactLaw::Hooke, false, false>();
+  }
+}
+
+void Simulation::run(std::uint64_t n) {
+  for (std::uint64_t k = 0; k < n; ++k) step();
+}
+
+template <ContactLaw L, bool Rolling, bool E>
+void Simulation::evaluate_forces() {
+  if (needs_rebuild_) rebuild();
+  // Forces at the initial state: no history increment and no dissipation (dt = 0).
+  const double dt = dt_;
+  dt_ = 0.0;
+  pair_pass<L, Rolling, E>();
+  particle_pass<L, Rolling, E, false>();
+  dt_ = dt;
+  forces_ready_ = true;
+}
+
+template <ContactLaw L, bool Rolling, bool E>
+void Simulation::step_impl() {
+  if (!forces_ready_) evaluate_forces<L, Rolling, E>();
+  drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
+  if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) rebuild();
+  pair_pass<L, Rolling, E>();                // F(t+dt)
+  particle_pass<L, Rolling, E, true>();      // eq. 3: second half kick
+  time_ += dt_;
+  ++stats_.steps;
+}
+
+void Simulation::drift() {
+  const std::int64_t n = static_cast<std::int64_t>(p_.size());
+  const double dt = dt_, h = 0.5 * dt_;
+  const double gx = s_.gravity_x, gy = s_.gravity_y;
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict w = p_.omega.data();
+  const double* __restrict fx = p_.fx.data();
+  const double* __restrict fy = p_.fy.data();
+  const double* __restrict mz = p_.moment.data();
+  const double* __restrict im = p_.inv_mass.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  const double* __restrict x0 = x0_.data();
+  const double* __restrict y0 = y0_.data();
+  double d2max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : d2max)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
+    vx[i] += h * (fx[i] * im[i] + gx * mobile);
+    vy[i] += h * (fy[i] * im[i] + gy * mobile);
+    w[i] += h * mz[i] * ii[i];
+    x[i] += vx[i] * dt;
+    y[i] += vy[i] * dt;
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+    d2max = std::max(d2max, dx * dx + dy * dy);
+  }
+  max_disp_ = std::sqrt(d2max);
+  double wall_step = 0.0;  // largest wall displacement this step [m]
+  for (int k = 0; k < w_.polyline_count(); ++k) {
+    const double ux = w_.velocity_x[k], uy = w_.velocity_y[k];
+    if (ux == 0.0 && uy == 0.0) continue;
+    w_.translate(k, ux * dt, uy * dt);
+    wall_step = std::max(wall_step, std::hypot(ux, uy) * dt);
+  }
+  wall_shift_ += wall_step;
+}
+
+template <ContactLaw L, bool Rolling, bool E>
+void Simulation::pair_pass() {
+  const std::size_t n = p_.size();
+  const std::int64_t nb = static_cast<std::int64_t>(block_count(n));
+  const double dt = dt_;
+  const double* __restrict x = p_.x.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict vx = p_.vx.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict w = p_.omega.data();
+  const double* __restrict rad = p_.radius.data();
+  const double* __restrict im = p_.inv_mass.data();
+  const std::uint16_t* __restrict mat = p_.material.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict mz = p_.moment.data();
+  const std::uint32_t* __restrict rs = pairs_.row_start.data();
+  const std::uint32_t* __restrict jj = pairs_.j.data();
+  double* __restrict ht = pairs_.hist_t.data();
+  double* __restrict hr = Rolling ? pairs_.hist_r.data() : nullptr;
+  double* __restrict ofx = pairs_.out_fx.data();
+  double* __restrict ofy = pairs_.out_fy.data();
+  double* __restrict omj = pairs_.out_mj.data();
+  const PairParams* __restrict table = mat_.pairs().data();
+  const std::size_t nm = mat_.size();
+
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < nb; ++b) {
+    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
+    const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
+      const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i], ri = rad[i];
+      const double imi = im[i];
+      const PairParams* row_params = table + mat[i] * nm;
+      double sfx = 0.0, sfy = 0.0, smz = 0.0;
+      for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) {
+        const std::uint32_t j = jj[q];
+        const double dx = x[j] - xi, dy = y[j] - yi;
+        const double rj = rad[j];
+        const double rsum = ri + rj;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= rsum * rsum) {
+          ht[q] = 0.0;
+          if constexpr (Rolling) hr[q] = 0.0;
+          ofx[q] = 0.0;
+          ofy[q] = 0.0;
+          omj[q] = 0.0;
+          continue;
+        }
+        const double d = std::sqrt(d2);
+        const double inv = 1.0 / d;
+        const double nx = dx * inv, ny = dy * inv;
+        ContactKinematics k;
+        k.overlap = rsum - d;
+        const double ai = lever_arm<L>(ri, k.overlap), aj = lever_arm<L>(rj, k.overlap);
+        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+        k.vn = dvx * nx + dvy * ny;
+        k.vt = -dvx * ny + dvy * nx - (w[j] * aj + wi * ai);
+        k.wrel = wi - w[j];
+        const double imsum = imi + im[j];
+        k.meff = imsum > 0.0 ? 1.0 / imsum : 0.0;
+        k.r_min = std::min(ri, rj);
+        k.r_sum = rsum;
+        k.r_roll = ri * rj / rsum;
+        const PairParams& pp = row_params[mat[j]];
+        ContactForce c = law_force<L, E>(pp, k, ht[q], dt);
+        if constexpr (Rolling) {
+          if (pp.rr_fric > 0.0) {
+            const double kr = law_kr<L>(pp, k);
+            e_roll += rolling::update<E>(kr, pp.rr_fric, k.r_roll, rolling_fn<L>(pp, k, c),
+                                         k.wrel, dt, hr[q]);
+            c.m_roll = hr[q];
+          }
+        }
+        // Force on i: -fn n + fs t, t = (-ny, nx).
+        const double fxi = -c.fn * nx - c.fs * ny;
+        const double fyi = -c.fn * ny + c.fs * nx;
+        sfx += fxi;
+        sfy += fyi;
+        smz += ai * c.fs + c.m_roll;
+        ofx[q] = fxi;
+        ofy[q] = fyi;
+        omj[q] = aj * c.fs - c.m_roll;
+        if constexpr (E) {
+          e_dash += c.e_dashpot;
+          e_fric += c.e_friction;
+        }
+      }
+      fx[i] = sfx;
+      fy[i] = sfy;
+      mz[i] = smz;
+    }
+    if constexpr (E) {
+      blk_dashpot_[b] += e_dash;
+      blk_friction_[b] += e_fric;
+      blk_rolling_[b] += e_roll;
+    }
+  }
+}
+
+template <ContactLaw L, bool Rolling, bool E, bool Integrate>
+void Simulation::particle_pass() {
+  const std::size_t n = p_.size();
+  const std::int64_t nb = static_cast<std::int64_t>(block_count(n));
+  const double dt = dt_, h = 0.5 * dt_;
+  const double gx = s_.gravity_x, gy = s_.gravity_y;
+  const double alpha = s_.local_damping;
+  const int npoly = w_.polyline_count();
+  const PairParams* __restrict table = mat_.pairs().data();
+  const std::size_t nm = mat_.size();
+  std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
+  std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
+
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < nb; ++b) {
+    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0;
+    double* wfx = blk_wfx.data() + b * npoly;
+    double* wfy = blk_wfy.data() + b * npoly;
+    const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
+      double fx = p_.fx[i], fy = p_.fy[i], mz = p_.moment[i];
+      // Reactions of the pairs in which i is the partner j.
+      for (std::uint32_t c = pairs_.col_start[i]; c < pairs_.col_start[i + 1]; ++c) {
+        const std::uint32_t q = pairs_.col_pair[c];
+        fx -= pairs_.out_fx[q];
+        fy -= pairs_.out_fy[q];
+        mz += pairs_.out_mj[q];
+      }
+      // Walls.
+      const std::uint32_t w0 = wc_.start[i], w1 = wc_.start[i + 1];
+      if (w0 != w1) {
+        const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
+        // Contact test of candidate q; also gives the closest point.
+        auto touches = [&](std::uint32_t q, double& cx, double& cy) {
+          return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
+                 (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
+        };
+        // A contact moving to the adjacent feature of the same polyline (segment to
+        // vertex to segment) keeps its history: no force jump when rolling over a kink.
+        constexpr std::uint32_t kMaxLocal = 64;
+        std::array<bool, kMaxLocal> now{};
+        const std::uint32_t nw = w1 - w0;
+        if (nw <= kMaxLocal) {
+          for (std::uint32_t a = 0; a < nw; ++a) {
+            double cx, cy;
+            now[a] = touches(w0 + a, cx, cy);
+          }
+          for (std::uint32_t a = 0; a < nw; ++a) {
+            const std::uint32_t q = w0 + a;
+            if (!now[a] || wc_.touching[q]) continue;
+            for (std::uint32_t o = 0; o < nw; ++o) {
+              const std::uint32_t qo = w0 + o;
+              if (now[o] || !wc_.touching[qo]) continue;
+              const std::int32_t fa = wc_.feature[q], fo = wc_.feature[qo];
+              if (std::abs(fa - fo) == 1 && w_.polyline[fa >> 1] == w_.polyline[fo >> 1]) {
+                wc_.hist_t[q] = wc_.hist_t[qo];
+                if constexpr (Rolling) wc_.hist_r[q] = wc_.hist_r[qo];
+                break;
+              }
+            }
+          }
+        }
+        for (std::uint32_t a = 0; a < nw; ++a) {
+          const std::uint32_t q = w0 + a;
+          double cx, cy;
+          const bool in_touch = touches(q, cx, cy);
+          wc_.touching[q] = in_touch;
+          if (!in_touch) {
+            wc_.hist_t[q] = 0.0;
+            if constexpr (Rolling) wc_.hist_r[q] = 0.0;
+            continue;
+          }
+          const double dx = cx - xi, dy = cy - yi;
+          const double d = std::sqrt(dx * dx + dy * dy);
+          if (d <= 0.0) continue;  // centre on the wall line: no direction defined
+          const double nx = dx / d, ny = dy / d;
+          const int poly = w_.polyline[wc_.feature[q] >> 1];
+          const double uwx = w_.velocity_x[poly], uwy = w_.velocity_y[poly];
+          ContactKinematics k;
+          k.overlap = ri - d;
+          const double ai = lever_arm<L>(ri, k.overlap);
+          const double dvx = uwx - p_.vx[i], dvy = uwy - p_.vy[i];
+          k.vn = dvx * nx + dvy * ny;
+          k.vt = -dvx * ny + dvy * nx - p_.omega[i] * ai;
+          k.wrel = p_.omega[i];
+          k.meff = p_.inv_mass[i] > 0.0 ? 1.0 / p_.inv_mass[i] : 0.0;
+          k.r_min = ri;
+          k.r_sum = ri;
+          k.r_roll = ri;
+          const PairParams& pp = table[p_.material[i] * nm + w_.material[poly]];
+          ContactForce c = law_force<L, E>(pp, k, wc_.hist_t[q], dt);
+          if constexpr (Rolling) {
+            if (pp.rr_fric > 0.0) {
+              const double kr = law_kr<L>(pp, k);
+              e_roll += rolling::update<E>(kr, pp.rr_fric, k.r_roll, rolling_fn<L>(pp, k, c),
+                                           k.wrel, dt, wc_.hist_r[q]);
+              c.m_roll = wc_.hist_r[q];
+            }
+          }
+          const double fxi = -c.fn * nx - c.fs * ny;
+          const double fyi = -c.fn * ny + c.fs * nx;
+          fx += fxi;
+          fy += fyi;
+          mz += ai * c.fs + c.m_roll;
+          wfx[poly] -= fxi;
+          wfy[poly] -= fyi;
+          if constexpr (E) {
+            e_dash += c.e_dashpot;
+            e_fric += c.e_friction;
+            e_wall += (fxi * uwx + fyi * uwy) * dt;
+          }
+        }
+      }
+      const double im = p_.inv_mass[i];
+      const bool mobile = im > 0.0;
+      // PFC local damping: F_d = -alpha |F| sign(v), per component, F unbalanced (gravity in).
+      if (alpha > 0.0 && mobile) {
+        const double ux = fx + p_.mass[i] * gx, uy = fy + p_.mass[i] * gy;
+        const double dfx = -alpha * std::abs(ux) * ((p_.vx[i] > 0.0) - (p_.vx[i] < 0.0));
+        const double dfy = -alpha * std::abs(uy) * ((p_.vy[i] > 0.0) - (p_.vy[i] < 0.0));
+        const double dmz = -alpha * std::abs(mz) * ((p_.omega[i] > 0.0) - (p_.omega[i] < 0.0));
+        fx += dfx;
+        fy += dfy;
+        mz += dmz;
+        if constexpr (E) e_damp -= (dfx * p_.vx[i] + dfy * p_.vy[i] + dmz * p_.omega[i]) * dt;
+      }
+      p_.fx[i] = fx;
+      p_.fy[i] = fy;
+      p_.moment[i] = mz;
+      if constexpr (Integrate) {
+        if (mobile) {
+          p_.vx[i] += h * (fx * im + gx);
+          p_.vy[i] += h * (fy * im + gy);
+          p_.omega[i] += h * mz * p_.inv_inertia[i];
+        }
+      }
+    }
+    if constexpr (E) {
+      blk_dashpot_[b] += e_dash;
+      blk_friction_[b] += e_fric;
+      blk_rolling_[b] += e_roll;
+      blk_damping_[b] += e_damp;
+      blk_walls_[b] += e_wall;
+    }
+  }
+  for (int k = 0; k < npoly; ++k) {
+    double sx = 0.0, sy = 0.0;
+    for (std::int64_t b = 0; b < nb; ++b) {
+      sx += blk_wfx[b * npoly + k];
+      sy += blk_wfy[b * npoly + k];
+    }
+    wall_fx_[k] = sx;
+    wall_fy_[k] = sy;
+  }
+  if constexpr (E) {
+    dissipated_.dissipated_dashpot += sum_blocks(blk_dashpot_);
+    dissipated_.dissipated_friction += sum_blocks(blk_friction_);
+    dissipated_.dissipated_rolling += sum_blocks(blk_rolling_);
+    dissipated_.dissipated_local_damping += sum_blocks(blk_damping_);
+    dissipated_.work_walls += sum_blocks(blk_walls_);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Diagnostics
+
+Energy Simulation::energy() const {
+  Energy e = dissipated_;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.inv_mass[i] == 0.0) continue;
+    const double m = p_.mass[i];
+    e.kinetic_translational += 0.5 * m * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
+    e.kinetic_rotational += 0.5 * disk_inertia(m, p_.radius[i]) * p_.omega[i] * p_.omega[i];
+    e.potential -= m * (s_.gravity_x * p_.x[i] + s_.gravity_y * p_.y[i]);
+  }
+  const std::size_t nm = mat_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
+      const std::uint32_t j = pairs_.j[q];
+      const double rsum = p_.radius[i] + p_.radius[j];
+      const double d = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
+      if (d >= rsum) continue;
+      ContactKinematics k{};
+      k.overlap = rsum - d;
+      k.r_min = std::min(p_.radius[i], p_.radius[j]);
+      k.r_sum = rsum;
+      k.r_roll = p_.radius[i] * p_.radius[j] / rsum;
+      const PairParams& pp = mat_.pairs()[p_.material[i] * nm + p_.material[j]];
+      const double ht = pairs_.hist_t[q];
+      e.strain += s_.law == ContactLaw::Linear ? law_strain<ContactLaw::Linear>(pp, k, ht)
+                                               : law_strain<ContactLaw::Hooke>(pp, k, ht);
+      if (rolling_ && pp.rr_fric > 0.0) {
+        const double kr = s_.law == ContactLaw::Linear ? law_kr<ContactLaw::Linear>(pp, k)
+                                                       : law_kr<ContactLaw::Hooke>(pp, k);
+        e.strain += 0.5 * pairs_.hist_r[q] * pairs_.hist_r[q] / kr;
+      }
+    }
+    for (std::uint32_t q = wc_.start[i]; q < wc_.start[i + 1]; ++q) {
+      double cx, cy;
+      if (!closest_point(w_, wc_.feature[q], p_.x[i], p_.y[i], cx, cy)) continue;
+      const double d = std::hypot(cx - p_.x[i], cy - p_.y[i]);
+      if (d >= p_.radius[i]) continue;
+      ContactKinematics k{};
+      k.overlap = p_.radius[i] - d;
+      k.r_min = k.r_sum = k.r_roll = p_.radius[i];
+      const int poly = w_.polyline[wc_.feature[q] >> 1];
+      const PairParams& pp = mat_.pairs()[p_.material[i] * nm + w_.material[poly]];
+      const double ht = wc_.hist_t[q];
+      e.strain += s_.law == ContactLaw::Linear ? law_strain<ContactLaw::Linear>(pp, k, ht)
+                                               : law_strain<ContactLaw::Hooke>(pp, k, ht);
+      if (rolling_ && pp.rr_fric > 0.0) {
+        const double kr = s_.law == ContactLaw::Linear ? law_kr<ContactLaw::Linear>(pp, k)
+                                                       : law_kr<ContactLaw::Hooke>(pp, k);
+        e.strain += 0.5 * wc_.hist_r[q] * wc_.hist_r[q] / kr;
+      }
+    }
+  }
+  return e;
+}
+
+std::size_t Simulation::contact_count() const {
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
+      const std::uint32_t j = pairs_.j[q];
+      const double rsum = p_.radius[i] + p_.radius[j];
+      const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+      if (dx * dx + dy * dy < rsum * rsum) ++c;
+    }
+  for (auto t : wc_.touching) c += t;
+  return c;
+}
+
+}  // namespace runout::core

@@ -1,0 +1,135 @@
+#pragma once
+// The DEM solver for one cross-section: particles, walls, materials and the time loop.
+// Velocity Verlet as the paper's eqs. 1-3 (half kick, drift, new forces, half kick), the
+// same for rotation. Contact forces come from the law and parts the scene enables; the
+// kernel is compiled once per combination, so a part that is off costs nothing.
+#include <cstdint>
+#include <vector>
+
+#include "core/contact_store.hpp"
+#include "core/energy.hpp"
+#include "core/material.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace runout::core {
+
+struct Settings {
+  ContactLaw law = ContactLaw::Linear;
+  double dt = 0.0;               ///< time step [s]; 0 = dt_safety * stable limit
+  double dt_safety = 0.5;        ///< fraction of the stable limit used when dt = 0 [-]
+  double gravity_x = 0.0;        ///< [m/s^2]
+  double gravity_y = -9.81;      ///< [m/s^2]
+  double local_damping = 0.0;    ///< PFC local damping coefficient alpha, 0..1 [-]
+  double skin = 0.0;             ///< Verlet skin [m]; 0 = 0.2 * largest radius
+  bool track_energy = true;      ///< accumulate dissipated energy each step
+  double max_initial_overlap = 0.1;  ///< allowed initial overlap / smaller radius [-]
+  int reorder_every = 1;         ///< spatially re-sort particles every k-th list rebuild; 0 = never
+};
+
+/// Counters of the neighbour search, for diagnostics and benchmarks.
+struct SearchStats {
+  std::uint64_t rebuilds = 0;
+  std::uint64_t steps = 0;
+};
+
+class Simulation {
+ public:
+  /// Particles per block of the energy partial sums (a fixed order: totals do not depend
+  /// on the thread count).
+  static constexpr std::size_t kBlock = 256;
+
+  /// Takes the scene; validates it (finite state, radii and densities > 0, initial
+  /// overlaps within settings.max_initial_overlap, a time step below the stable limit)
+  /// and throws InputError with a message naming the particle, value and limit.
+  Simulation(Particles particles, Walls walls, MaterialTable materials, Settings settings);
+
+  /// Advances one time step.
+  void step();
+  /// Advances n steps.
+  void run(std::uint64_t n);
+
+  [[nodiscard]] const Particles& particles() const { return p_; }
+  [[nodiscard]] Particles& particles_mutable() { return p_; }
+  [[nodiscard]] const Walls& walls() const { return w_; }
+  [[nodiscard]] const MaterialTable& materials() const { return mat_; }
+  [[nodiscard]] const Settings& settings() const { return s_; }
+  [[nodiscard]] double time() const { return time_; }  ///< simulated time [s]
+  [[nodiscard]] double dt() const { return dt_; }      ///< time step [s]
+  [[nodiscard]] double stable_dt() const { return dt_crit_; }  ///< stable limit [s]
+  [[nodiscard]] const SearchStats& stats() const { return stats_; }
+  [[nodiscard]] const PairList& pairs() const { return pairs_; }
+  [[nodiscard]] const WallList& wall_contacts() const { return wc_; }
+
+  /// Current energy: kinetic, potential and strain from the state, dissipation as
+  /// accumulated since the start (when settings.track_energy).
+  [[nodiscard]] Energy energy() const;
+  /// Number of particle-particle and particle-wall contacts in touch.
+  [[nodiscard]] std::size_t contact_count() const;
+
+  /// Sets the rigid translation velocity of wall polyline k [m/s].
+  void set_wall_velocity(int k, double vx, double vy);
+  /// Changes the local damping coefficient (e.g. off after settling).
+  void set_local_damping(double alpha) { s_.local_damping = alpha; }
+  /// Sets the gravity vector [m/s^2].
+  void set_gravity(double gx, double gy);
+  /// Net force exerted by the particles on wall polyline k at the last evaluation [N].
+  void wall_force(int k, double& fx, double& fy) const;
+  /// Marks the contact store stale (call after moving particles or changing radii by hand).
+  void invalidate() { needs_rebuild_ = true; forces_ready_ = false; }
+
+ private:
+  template <ContactLaw L, bool Rolling, bool E>
+  void step_impl();
+  template <ContactLaw L, bool Rolling, bool E>
+  void evaluate_forces();
+  template <ContactLaw L, bool Rolling, bool E>
+  void pair_pass();
+  template <ContactLaw L, bool Rolling, bool E, bool Integrate>
+  void particle_pass();
+  void drift();
+  void rebuild();
+  void build_wall_grid();
+
+  Particles p_;
+  Walls w_;
+  MaterialTable mat_;
+  Settings s_;
+  bool rolling_ = false;
+
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  double dt_crit_ = 0.0;
+  double skin_ = 0.0;
+  double r_max_ = 0.0;
+
+  PairList pairs_;
+  WallList wc_;
+  std::vector<double> x0_, y0_;     ///< positions at the last list build [m]
+  double wall_shift_ = 0.0;         ///< largest wall displacement since the last build [m]
+  double max_disp_ = 0.0;           ///< largest particle displacement since the last build [m]
+  bool needs_rebuild_ = true;
+  bool forces_ready_ = false;
+  SearchStats stats_;
+
+  // Wall grid: wall segments binned to cells, rebuilt with the lists.
+  double wg_x0_ = 0.0, wg_y0_ = 0.0, wg_h_ = 1.0;
+  int wg_nx_ = 0, wg_ny_ = 0;
+  std::vector<std::uint32_t> wg_start_;
+  std::vector<std::int32_t> wg_seg_;
+
+  // Dissipated energy accumulated per block of particles, summed in a fixed order so that
+  // the totals do not depend on the thread count.
+  std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_, blk_damping_, blk_walls_;
+  Energy dissipated_;
+  std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
+};
+
+/// Stable time-step limit [s] for the scene: min over particles of sqrt(m/k_tran) and
+/// sqrt(I/k_rot), with k_tran = 6 kn_max and k_rot = 6 (ks_max R^2 + kr_max) for the
+/// stiffest contact the particle can make (6 = the most contacts an equal disk has).
+/// This is PFC2D's estimate with the contact count bounded from above.
+double stable_time_step(const Particles& p, const Walls& w, const MaterialTable& mat,
+                        ContactLaw law);
+
+}  // namespace runout::core

@@ -1,0 +1,1 @@
+add_executable(runout_tests dummy.cpp)
