@@ -1,1 +1,28 @@
-int main(){}
+// runout: debris-flow runout from slope cross-sections with a 2D DEM.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/cmd_bench.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"runout: debris-flow runout and hazard maps from slope cross-sections (2D DEM)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "runout 0.1.0");
+  runout::app::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const runout::core::InputError& e) {
+    std::cerr << "runout: invalid input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "runout: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -230,6 +230,18 @@ void Simulation::step() {
   }
 }
 
+void Simulation::prepare() {
+  if (forces_ready_) return;
+  const bool e = s_.track_energy;
+  if (s_.law == ContactLaw::Linear) {
+    if (rolling_) e ? evaluate_forces<ContactLaw::Linear, true, true>() : evaluate_forces<ContactLaw::Linear, true, false>();
+    else e ? evaluate_forces<ContactLaw::Linear, false, true>() : evaluate_forces<ContactLaw::Linear, false, false>();
+  } else {
+    if (rolling_) e ? evaluate_forces<ContactLaw::Hooke, true, true>() : evaluate_forces<ContactLaw::Hooke, true, false>();
+    else e ? evaluate_forces<ContactLaw::Hooke, false, true>() : evaluate_forces<ContactLaw::Hooke, false, false>();
+  }
+}
+
 void Simulation::run(std::uint64_t n) {
   for (std::uint64_t k = 0; k < n; ++k) step();
 }

@@ -44,6 +44,9 @@ class Simulation {
   /// and throws InputError with a message naming the particle, value and limit.
   Simulation(Particles particles, Walls walls, MaterialTable materials, Settings settings);
 
+  /// Evaluates the forces of the current state (done by the first step() otherwise);
+  /// lets a caller time the steps alone, as LAMMPS's 'Loop time' does.
+  void prepare();
   /// Advances one time step.
   void step();
   /// Advances n steps.

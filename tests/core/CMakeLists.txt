@@ -1,0 +1,10 @@
+add_executable(runout_core_tests
+  test_integrator.cpp
+  test_contact_laws.cpp
+  test_walls.cpp
+  test_energy.cpp
+  test_input.cpp
+  test_determinism.cpp
+)
+target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
+gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,76 @@
+// Same inputs give the same numbers; the thread count and the spatial re-ordering of
+// particles do not change the dynamics (the first bit for bit, the second to round-off).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "tests/core/scene.hpp"
+
+using namespace runout::test;
+
+namespace {
+struct Final {
+  std::vector<double> x, y;  // by particle id
+};
+
+Final run_collapse(int threads, int reorder_every, ContactLaw law) {
+  omp_set_num_threads(threads);
+  Material mat = law == ContactLaw::Linear ? linear_material(1e7, 0.4, 0.2)
+                                           : hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+  mat.rr_fric = 0.05;
+  mat.kroll = 1e7;
+  Particles p;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 30; ++i)
+      p.add(0.5 + i + 0.1 * (j % 2), 0.5 + j, 0.35 + 0.1 * ((i * 7 + j * 3) % 5) / 4.0, 1570.0);
+  Walls w;
+  w.add_polyline({0.0, 0.0, 200.0}, {40.0, 0.0, 0.0});
+  Settings s;
+  s.law = law;
+  s.dt = 2e-4;
+  s.reorder_every = reorder_every;
+  Simulation sim(p, w, table_of(mat), s);
+  sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+  sim.run(3000);
+  Final f;
+  f.x.resize(sim.particles().size());
+  f.y.resize(sim.particles().size());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    f.x[sim.particles().id[i]] = sim.particles().x[i];
+    f.y[sim.particles().id[i]] = sim.particles().y[i];
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  return f;
+}
+}  // namespace
+
+TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
+  for (ContactLaw law : {ContactLaw::Linear, ContactLaw::Hooke}) {
+    const Final a = run_collapse(1, 1, law);
+    const Final b = run_collapse(1, 1, law);
+    const Final c = run_collapse(2, 1, law);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.x, c.x) << "result depends on the thread count";
+    EXPECT_EQ(a.y, c.y);
+  }
+}
+
+// Re-ordering changes the order of force summation only. 3000 steps of a collapsing pile
+// amplify round-off chaotically, so the bound is on the bulk: the mean displacement of the
+// pile must agree to 1e-6 m, while individual disks may differ more.
+TEST(Determinism, ReorderingChangesOnlyRoundOff) {
+  const Final a = run_collapse(2, 1, ContactLaw::Linear);
+  const Final b = run_collapse(2, 0, ContactLaw::Linear);
+  double mean_a = 0.0, mean_b = 0.0;
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    mean_a += a.x[i];
+    mean_b += b.x[i];
+  }
+  mean_a /= static_cast<double>(a.x.size());
+  mean_b /= static_cast<double>(b.x.size());
+  EXPECT_NEAR(mean_a, mean_b, 1e-6);
+}
