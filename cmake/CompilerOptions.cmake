@@ -7,7 +7,8 @@ target_compile_options(runout_options INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(CMAKE_BUILD_TYPE STREQUAL "Release" OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
   # No -ffast-math: the kernel must give the same numbers for the same inputs and thread
   # count, and IEEE semantics keep NaN checks meaningful.
-  target_compile_options(runout_options INTERFACE -O3)
+  # -fno-math-errno: sqrt compiles to one instruction (no errno branch); results unchanged.
+  target_compile_options(runout_options INTERFACE -O3 -fno-math-errno)
   if(RUNOUT_NATIVE)
     target_compile_options(runout_options INTERFACE -march=native)
   endif()

@@ -27,7 +27,7 @@ inline ContactForce force(const PairParams& p, const ContactKinematics& k, doubl
   if (std::abs(fs) > cap) {
     if (shear != 0.0) {
       const double scale = cap / std::abs(fs);
-      shear = (scale * fs - eta_t * k.vt) / p.kt;
+      shear = (scale * fs - eta_t * k.vt) * p.inv_kt;
       fs *= scale;
     } else {
       fs = 0.0;

@@ -66,6 +66,7 @@ void MaterialTable::rebuild_pairs() {
       p.two_beta_s = A.dp_sratio + B.dp_sratio;
       p.kn = harmonic(A.kn, B.kn);
       p.kt = harmonic(A.kt, B.kt);
+      p.inv_kt = p.kt > 0.0 ? 1.0 / p.kt : 0.0;
       p.gamma_n = 0.5 * (A.gamma_n + B.gamma_n);
       p.gamma_t = 0.5 * (A.gamma_t + B.gamma_t);
       p.kroll = harmonic(A.kroll, B.kroll);

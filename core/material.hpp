@@ -46,6 +46,7 @@ struct PairParams {
   double two_beta_s = 0.0;   ///< Linear: 2*dp_sratio [-]
   double kn = 0.0;           ///< Hooke: [N/m]
   double kt = 0.0;           ///< Hooke: [N/m]
+  double inv_kt = 0.0;       ///< Hooke: 1/kt [m/N]
   double gamma_n = 0.0;      ///< Hooke: [1/s]
   double gamma_t = 0.0;      ///< Hooke: [1/s]
   double kroll = 0.0;        ///< Hooke: rolling stiffness [N/m]

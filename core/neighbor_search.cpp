@@ -109,10 +109,11 @@ void Simulation::rebuild() {
   const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
   std::vector<std::uint32_t> cell_of(n);
   std::vector<std::uint32_t> cell_start(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::int64_t ni = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i)
     cell_of[i] = static_cast<std::uint32_t>(g.cy(p_.y[i]) * g.nx + g.cx(p_.x[i]));
-    ++cell_start[cell_of[i] + 1];
-  }
+  for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
   std::vector<std::uint32_t> sorted(n);  // particle indices in cell order
   {
@@ -131,7 +132,8 @@ void Simulation::rebuild() {
     p_.reorder(sorted);
     old_index = sorted;
     for (std::size_t k = 0; k < n; ++k) new_index[sorted[k]] = static_cast<std::uint32_t>(k);
-    for (std::size_t k = 0; k < n; ++k)
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < ni; ++k)
       cell_of[k] = static_cast<std::uint32_t>(g.cy(p_.y[k]) * g.nx + g.cx(p_.x[k]));
     std::iota(sorted.begin(), sorted.end(), 0u);
   }
@@ -164,6 +166,10 @@ void Simulation::rebuild() {
           if (rolling_) ob_r[slot] = pairs_.hist_r[q];
         }
   }
+
+  // The previous list is no longer needed: free it before building the next one, so the
+  // two never coexist (peak memory).
+  pairs_ = PairList{};
 
   // 4. New half list: each thread scans a contiguous range of rows into its own buffer;
   //    the buffers are joined in thread order, so the list does not depend on the count.
@@ -245,53 +251,70 @@ void Simulation::rebuild() {
   }
   pairs_ = std::move(next);
 
-  // 5. Wall candidates, with history carried over by feature.
+  // 5. Wall candidates, with history carried over by feature; rows filled per thread in
+  //    contiguous ranges and joined in order, as for the pairs.
   build_wall_grid();
   WallList wnext;
   wnext.start.assign(n + 1, 0);
   const bool had_walls = wc_.start.size() == n + 1;
   if (wg_nx_ > 0) {
     const Grid wg{wg_x0_, wg_y0_, wg_h_, wg_nx_, wg_ny_};
-    std::vector<std::int32_t> feats;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double xi = p_.x[i], yi = p_.y[i];
-      const double reach = p_.radius[i] + skin_;
-      feats.clear();
-      const double fx = (xi - wg.x0) / wg.h, fy = (yi - wg.y0) / wg.h;
-      if (fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(wg.nx) && fy < static_cast<double>(wg.ny)) {
-        const std::size_t c = static_cast<std::size_t>(wg.cy(yi) * wg.nx + wg.cx(xi));
-        for (std::uint32_t s = wg_start_[c]; s < wg_start_[c + 1]; ++s) {
-          const std::int32_t k = wg_seg_[s];
-          const double ax = w_.vx[k], ay = w_.vy[k];
-          const double ex = w_.vx[k + 1] - ax, ey = w_.vy[k + 1] - ay;
-          const double t = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
-          const double dx = ax + t * ex - xi, dy = ay + t * ey - yi;
-          if (dx * dx + dy * dy >= reach * reach) continue;
-          feats.push_back(vertex_feature(k));
-          feats.push_back(segment_feature(k));
-          feats.push_back(vertex_feature(k + 1));
+    std::vector<WallList> part(nthreads);
+#pragma omp parallel num_threads(nthreads)
+    {
+      const int t = omp_get_thread_num();
+      const int nt = omp_get_num_threads();
+      const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
+      const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
+      WallList& out = part[t];
+      std::vector<std::int32_t> feats;
+      for (std::size_t i = i0; i < i1; ++i) {
+        const double xi = p_.x[i], yi = p_.y[i];
+        const double reach = p_.radius[i] + skin_;
+        feats.clear();
+        const double fx = (xi - wg.x0) / wg.h, fy = (yi - wg.y0) / wg.h;
+        if (fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(wg.nx) && fy < static_cast<double>(wg.ny)) {
+          const std::size_t c = static_cast<std::size_t>(wg.cy(yi) * wg.nx + wg.cx(xi));
+          for (std::uint32_t s = wg_start_[c]; s < wg_start_[c + 1]; ++s) {
+            const std::int32_t k = wg_seg_[s];
+            const double ax = w_.vx[k], ay = w_.vy[k];
+            const double ex = w_.vx[k + 1] - ax, ey = w_.vy[k + 1] - ay;
+            const double t01 = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+            const double dx = ax + t01 * ex - xi, dy = ay + t01 * ey - yi;
+            if (dx * dx + dy * dy >= reach * reach) continue;
+            feats.push_back(vertex_feature(k));
+            feats.push_back(segment_feature(k));
+            feats.push_back(vertex_feature(k + 1));
+          }
+        }
+        std::sort(feats.begin(), feats.end());
+        feats.erase(std::unique(feats.begin(), feats.end()), feats.end());
+        wnext.start[i + 1] = static_cast<std::uint32_t>(feats.size());
+        const std::uint32_t o = old_index[i];
+        for (const std::int32_t f : feats) {
+          double ht = 0.0, hr = 0.0;
+          std::uint8_t touching = 0;
+          if (had_walls)
+            for (std::uint32_t q = wc_.start[o]; q < wc_.start[o + 1]; ++q)
+              if (wc_.feature[q] == f) {
+                ht = wc_.hist_t[q];
+                if (rolling_) hr = wc_.hist_r[q];
+                touching = wc_.touching[q];
+                break;
+              }
+          out.feature.push_back(f);
+          out.hist_t.push_back(ht);
+          if (rolling_) out.hist_r.push_back(hr);
+          out.touching.push_back(touching);
         }
       }
-      std::sort(feats.begin(), feats.end());
-      feats.erase(std::unique(feats.begin(), feats.end()), feats.end());
-      wnext.start[i + 1] = wnext.start[i] + static_cast<std::uint32_t>(feats.size());
-      const std::uint32_t o = old_index[i];
-      for (const std::int32_t f : feats) {
-        double ht = 0.0, hr = 0.0;
-        std::uint8_t touching = 0;
-        if (had_walls)
-          for (std::uint32_t q = wc_.start[o]; q < wc_.start[o + 1]; ++q)
-            if (wc_.feature[q] == f) {
-              ht = wc_.hist_t[q];
-              if (rolling_) hr = wc_.hist_r[q];
-              touching = wc_.touching[q];
-              break;
-            }
-        wnext.feature.push_back(f);
-        wnext.hist_t.push_back(ht);
-        if (rolling_) wnext.hist_r.push_back(hr);
-        wnext.touching.push_back(touching);
-      }
+    }
+    std::partial_sum(wnext.start.begin(), wnext.start.end(), wnext.start.begin());
+    for (const WallList& w : part) {
+      wnext.feature.insert(wnext.feature.end(), w.feature.begin(), w.feature.end());
+      wnext.hist_t.insert(wnext.hist_t.end(), w.hist_t.begin(), w.hist_t.end());
+      wnext.hist_r.insert(wnext.hist_r.end(), w.hist_r.begin(), w.hist_r.end());
+      wnext.touching.insert(wnext.touching.end(), w.touching.begin(), w.touching.end());
     }
   }
   wc_ = std::move(wnext);

@@ -1,5 +1,6 @@
 #include "core/particles.hpp"
 
+#include <cstdint>
 #include <numbers>
 
 namespace runout::core {
@@ -45,7 +46,9 @@ namespace {
 template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = v[order[k]];
+  const std::int64_t n = static_cast<std::int64_t>(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) tmp[k] = v[order[k]];
   v.swap(tmp);
 }
 }  // namespace

@@ -333,6 +333,7 @@ void Simulation::pair_pass() {
   double* __restrict omj = pairs_.out_mj.data();
   const PairParams* __restrict table = mat_.pairs().data();
   const std::size_t nm = mat_.size();
+  const bool single = nm == 1;  // one material: no per-pair table look-up
 
 #pragma omp parallel for schedule(static)
   for (std::int64_t b = 0; b < nb; ++b) {
@@ -341,7 +342,7 @@ void Simulation::pair_pass() {
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
       const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i], ri = rad[i];
       const double imi = im[i];
-      const PairParams* row_params = table + mat[i] * nm;
+      const PairParams* row_params = single ? table : table + mat[i] * nm;
       double sfx = 0.0, sfy = 0.0, smz = 0.0;
       for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) {
         const std::uint32_t j = jj[q];
@@ -349,7 +350,8 @@ void Simulation::pair_pass() {
         const double rj = rad[j];
         const double rsum = ri + rj;
         const double d2 = dx * dx + dy * dy;
-        if (d2 >= rsum * rsum) {
+        const double imsum = imi + im[j];
+        if (d2 >= rsum * rsum || imsum == 0.0) {  // apart, or two fixed particles
           ht[q] = 0.0;
           if constexpr (Rolling) hr[q] = 0.0;
           ofx[q] = 0.0;
@@ -358,21 +360,22 @@ void Simulation::pair_pass() {
           continue;
         }
         const double d = std::sqrt(d2);
-        const double inv = 1.0 / d;
+        // One division for both 1/d and m_eff = 1/(1/m_i + 1/m_j).
+        const double inv_both = 1.0 / (d * imsum);
+        const double inv = imsum * inv_both;
         const double nx = dx * inv, ny = dy * inv;
         ContactKinematics k;
+        k.meff = d * inv_both;
         k.overlap = rsum - d;
         const double ai = lever_arm<L>(ri, k.overlap), aj = lever_arm<L>(rj, k.overlap);
         const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
         k.vn = dvx * nx + dvy * ny;
         k.vt = -dvx * ny + dvy * nx - (w[j] * aj + wi * ai);
         k.wrel = wi - w[j];
-        const double imsum = imi + im[j];
-        k.meff = imsum > 0.0 ? 1.0 / imsum : 0.0;
         k.r_min = std::min(ri, rj);
         k.r_sum = rsum;
         k.r_roll = ri * rj / rsum;
-        const PairParams& pp = row_params[mat[j]];
+        const PairParams& pp = single ? table[0] : row_params[mat[j]];
         ContactForce c = law_force<L, E>(pp, k, ht[q], dt);
         if constexpr (Rolling) {
           if (pp.rr_fric > 0.0) {
