@@ -17,6 +17,15 @@ namespace {
 struct Grid {
   double x0 = 0.0, y0 = 0.0, h = 1.0;
   std::int64_t nx = 1, ny = 1;
+  // Cells are numbered along the shorter side first (column-major when the grid is wider
+  // than tall), so that particles sorted by cell have their neighbours in the next column
+  // only ~ny cells away: better cache locality for long, thin slopes and slabs.
+  [[nodiscard]] bool column_major() const { return nx > ny; }
+  [[nodiscard]] std::int64_t index(std::int64_t cx_, std::int64_t cy_) const {
+    return column_major() ? cx_ * ny + cy_ : cy_ * nx + cx_;
+  }
+  [[nodiscard]] std::int64_t col(std::int64_t c) const { return column_major() ? c / ny : c % nx; }
+  [[nodiscard]] std::int64_t row(std::int64_t c) const { return column_major() ? c % ny : c / nx; }
   [[nodiscard]] std::int64_t cx(double x) const {
     return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - x0) / h), 0, nx - 1);
   }
@@ -112,7 +121,7 @@ void Simulation::rebuild() {
   const std::int64_t ni = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ni; ++i)
-    cell_of[i] = static_cast<std::uint32_t>(g.cy(p_.y[i]) * g.nx + g.cx(p_.x[i]));
+    cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
   for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
   std::vector<std::uint32_t> sorted(n);  // particle indices in cell order
@@ -134,7 +143,7 @@ void Simulation::rebuild() {
     for (std::size_t k = 0; k < n; ++k) new_index[sorted[k]] = static_cast<std::uint32_t>(k);
 #pragma omp parallel for schedule(static)
     for (std::int64_t k = 0; k < ni; ++k)
-      cell_of[k] = static_cast<std::uint32_t>(g.cy(p_.y[k]) * g.nx + g.cx(p_.x[k]));
+      cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
     std::iota(sorted.begin(), sorted.end(), 0u);
   }
 
@@ -193,11 +202,11 @@ void Simulation::rebuild() {
     std::vector<std::uint32_t> row;
     for (std::size_t i = i0; i < i1; ++i) {
       const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
-      const std::int64_t cxi = cell_of[i] % g.nx, cyi = cell_of[i] / g.nx;
+      const std::int64_t cxi = g.col(cell_of[i]), cyi = g.row(cell_of[i]);
       row.clear();
       for (std::int64_t cy = std::max<std::int64_t>(cyi - 1, 0); cy <= std::min(cyi + 1, g.ny - 1); ++cy)
         for (std::int64_t cx = std::max<std::int64_t>(cxi - 1, 0); cx <= std::min(cxi + 1, g.nx - 1); ++cx) {
-          const std::size_t c = static_cast<std::size_t>(cy * g.nx + cx);
+          const std::size_t c = static_cast<std::size_t>(g.index(cx, cy));
           for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
             const std::uint32_t j = sorted[s];
             if (j <= i) continue;
