@@ -21,18 +21,16 @@ inline ContactForce force(const PairParams& p, const ContactKinematics& k, doubl
   c.fn = p.kn * k.overlap - eta_n * k.vn;
 
   const double shear_old = shear;
-  shear += k.vt * dt;
-  double fs = p.kt * shear + eta_t * k.vt;
+  const double trial = shear_old + k.vt * dt;
+  const double fs_trial = p.kt * trial + eta_t * k.vt;
   const double cap = p.fric * std::abs(c.fn);
-  if (std::abs(fs) > cap) {
-    if (shear != 0.0) {
-      const double scale = cap / std::abs(fs);
-      shear = (scale * fs - eta_t * k.vt) * p.inv_kt;
-      fs *= scale;
-    } else {
-      fs = 0.0;
-    }
-  }
+  // Coulomb cap by selection (no jumps, so it vectorises): beyond the cap the force is
+  // scaled to it and the history set to what the scaled force implies; a zero history
+  // gives zero force, as LAMMPS does.
+  const bool slides = std::abs(fs_trial) > cap;
+  const double scale = cap / (slides ? std::abs(fs_trial) : 1.0);
+  const double fs = slides ? (trial != 0.0 ? fs_trial * scale : 0.0) : fs_trial;
+  shear = slides ? (fs_trial * scale - eta_t * k.vt) * p.inv_kt : trial;
   c.fs = fs;
   if constexpr (Energy) {
     c.e_dashpot = (eta_n * k.vn * k.vn + eta_t * k.vt * k.vt) * dt;

@@ -28,10 +28,10 @@ inline ContactForce force(const PairParams& p, const ContactKinematics& k, doubl
   c.fn = fn_spring - cn * k.vn;
 
   const double fs_old = fs_hist;
-  double fs = fs_old + ks * k.vt * dt;                 // eq. 4: (Fs)_{t+dt} = (Fs)_t + ks*delta_s
+  const double trial = fs_old + ks * k.vt * dt;        // eq. 4: (Fs)_{t+dt} = (Fs)_t + ks*delta_s
   const double limit = p.fric * fn_spring;             // eq. 4: |Fs| <= mu*Fn
-  const bool sliding = std::abs(fs) > limit;
-  if (sliding) fs = std::copysign(limit, fs);
+  const bool sliding = std::abs(trial) > limit;
+  const double fs = sliding ? std::copysign(limit, trial) : trial;
   fs_hist = fs;
   const double cs = sliding ? 0.0 : p.two_beta_s * std::sqrt(k.meff * ks);
   c.fs = fs + cs * k.vt;

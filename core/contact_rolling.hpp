@@ -15,7 +15,7 @@ inline double update(double kr, double rr_fric, double r_roll, double fn_cap, do
   const double m_old = m_hist;
   double m = m_old - kr * wrel * dt;
   const double limit = rr_fric * r_roll * std::max(fn_cap, 0.0);
-  if (std::abs(m) > limit) m = std::copysign(limit, m);
+  m = std::abs(m) > limit ? std::copysign(limit, m) : m;
   m_hist = m;
   if constexpr (Energy) return -0.5 * (m_old + m) * (wrel * dt + (m - m_old) / kr);
   return 0.0;

@@ -9,10 +9,12 @@ namespace runout::core {
 
 struct PairList {
   std::vector<std::uint32_t> row_start;  ///< N+1: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<std::uint32_t> i;          ///< P: the owner of the row
   std::vector<std::uint32_t> j;          ///< P: the partner, j > i
   std::vector<double> hist_t;            ///< P: tangential history (Linear: shear force [N]; Hooke: shear displacement [m])
   std::vector<double> hist_r;            ///< P: rolling moment on i [N m]; empty without rolling resistance
   std::vector<double> out_fx, out_fy;    ///< P: force on i from this pair at the last evaluation [N]
+  std::vector<double> out_mi;            ///< P: moment on i from this pair [N m]
   std::vector<double> out_mj;            ///< P: moment on j from this pair [N m]
   std::vector<std::uint32_t> col_start;  ///< N+1: pairs in which particle k is j ...
   std::vector<std::uint32_t> col_pair;   ///< ... are col_pair[col_start[k] .. col_start[k+1])

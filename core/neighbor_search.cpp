@@ -236,6 +236,7 @@ void Simulation::rebuild() {
   const std::size_t np = buf_offset[nthreads];
   std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
   next.j.resize(np);
+  next.i.resize(np);
   next.hist_t.resize(np);
   if (rolling_) next.hist_r.resize(np);
   for (int t = 0; t < nthreads; ++t) {
@@ -246,6 +247,11 @@ void Simulation::rebuild() {
   buf_j.clear();
   buf_t.clear();
   buf_r.clear();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < ni; ++r)
+    std::fill(next.i.begin() + next.row_start[r], next.i.begin() + next.row_start[r + 1],
+              static_cast<std::uint32_t>(r));
+  next.out_mi.assign(np, 0.0);
   next.out_fx.assign(np, 0.0);
   next.out_fy.assign(np, 0.0);
   next.out_mj.assign(np, 0.0);
@@ -333,9 +339,9 @@ void Simulation::rebuild() {
   max_disp_ = 0.0;
   wall_shift_ = 0.0;
   needs_rebuild_ = false;
-  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
   for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_})
-    v->resize(nb, 0.0);
+    v->resize(std::max(v->size(), nb), 0.0);
 }
 
 }  // namespace runout::core

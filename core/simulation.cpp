@@ -310,99 +310,113 @@ void Simulation::drift() {
 
 template <ContactLaw L, bool Rolling, bool E>
 void Simulation::pair_pass() {
-  const std::size_t n = p_.size();
-  const std::int64_t nb = static_cast<std::int64_t>(block_count(n));
+  // One flat loop over the listed pairs. Each pair writes its own force and moments (no
+  // write conflicts; particle_pass() sums them in a fixed order), and the body is free of
+  // branches, so the compiler vectorises it (SIMD over pairs, gathers for the particles).
+  const std::size_t np = pairs_.size();
+  const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
   const double dt = dt_;
-  const double* __restrict x = p_.x.data();
-  const double* __restrict y = p_.y.data();
-  const double* __restrict vx = p_.vx.data();
-  const double* __restrict vy = p_.vy.data();
-  const double* __restrict w = p_.omega.data();
-  const double* __restrict rad = p_.radius.data();
-  const double* __restrict im = p_.inv_mass.data();
-  const std::uint16_t* __restrict mat = p_.material.data();
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict mz = p_.moment.data();
-  const std::uint32_t* __restrict rs = pairs_.row_start.data();
-  const std::uint32_t* __restrict jj = pairs_.j.data();
-  double* __restrict ht = pairs_.hist_t.data();
-  double* __restrict hr = Rolling ? pairs_.hist_r.data() : nullptr;
-  double* __restrict ofx = pairs_.out_fx.data();
-  double* __restrict ofy = pairs_.out_fy.data();
-  double* __restrict omj = pairs_.out_mj.data();
-  const PairParams* __restrict table = mat_.pairs().data();
+  const double* x_ = p_.x.data();
+  const double* y_ = p_.y.data();
+  const double* vx_ = p_.vx.data();
+  const double* vy_ = p_.vy.data();
+  const double* om_ = p_.omega.data();
+  const double* rad_ = p_.radius.data();
+  const double* im_ = p_.inv_mass.data();
+  const std::uint16_t* mat_p = p_.material.data();
+  const std::uint32_t* ii_ = pairs_.i.data();
+  const std::uint32_t* jj_ = pairs_.j.data();
+  double* ht_ = pairs_.hist_t.data();
+  double* hr_ = Rolling ? pairs_.hist_r.data() : nullptr;
+  double* ofx_ = pairs_.out_fx.data();
+  double* ofy_ = pairs_.out_fy.data();
+  double* omi_ = pairs_.out_mi.data();
+  double* omj_ = pairs_.out_mj.data();
+  const PairParams* table = mat_.pairs().data();
   const std::size_t nm = mat_.size();
-  const bool single = nm == 1;  // one material: no per-pair table look-up
+  const PairParams pp0 = table[0];
+
+  auto block = [=](std::size_t q0, std::size_t q1, auto params, double& e_dash_out,
+                   double& e_fric_out, double& e_roll_out) {
+    // Local restrict copies: the vectoriser does not see through the closure.
+    const double* __restrict x = x_, * __restrict y = y_, * __restrict vx = vx_,
+                             * __restrict vy = vy_, * __restrict w = om_, * __restrict rad = rad_,
+                             * __restrict im = im_;
+    const std::uint16_t* __restrict mat = mat_p;
+    const std::uint32_t* __restrict ii = ii_, * __restrict jj = jj_;
+    double* __restrict ht = ht_, * __restrict hr = hr_, * __restrict ofx = ofx_,
+                       * __restrict ofy = ofy_, * __restrict omi = omi_, * __restrict omj = omj_;
+    double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
+#pragma omp simd reduction(+ : e_dash, e_fric, e_roll)
+    for (std::size_t q = q0; q < q1; ++q) {
+      const std::uint32_t i = ii[q], j = jj[q];
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      const double ri = rad[i], rj = rad[j];
+      const double rsum = ri + rj;
+      const double d2 = dx * dx + dy * dy;
+      const double imsum = im[i] + im[j];
+      // Apart, or two fixed particles: zero force and history reset, by selection.
+      const bool touch = d2 < rsum * rsum && imsum > 0.0;
+      const double d = std::sqrt(touch ? d2 : rsum * rsum);
+      // One division for both 1/d and m_eff = 1/(1/m_i + 1/m_j).
+      const double inv_both = 1.0 / (d * (touch ? imsum : 1.0));
+      const double inv = (touch ? imsum : 1.0) * inv_both;
+      const double nx = dx * inv, ny = dy * inv;
+      ContactKinematics k;
+      k.meff = d * inv_both;
+      k.overlap = rsum - d;
+      const double ai = lever_arm<L>(ri, k.overlap), aj = lever_arm<L>(rj, k.overlap);
+      const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
+      k.vn = dvx * nx + dvy * ny;
+      k.vt = touch ? -dvx * ny + dvy * nx - (w[j] * aj + w[i] * ai) : 0.0;
+      k.wrel = w[i] - w[j];
+      k.r_min = std::min(ri, rj);
+      k.r_sum = rsum;
+      k.r_roll = ri * rj / rsum;
+      const PairParams& pp = params(mat[i], mat[j]);
+      double h = touch ? ht[q] : 0.0;
+      ContactForce c = law_force<L, E>(pp, k, h, dt);
+      ht[q] = touch ? h : 0.0;
+      double m_roll = 0.0;
+      if constexpr (Rolling) {
+        double hm = touch ? hr[q] : 0.0;
+        const double kr = law_kr<L>(pp, k);
+        const double er = rolling::update<E>(kr > 0.0 ? kr : 1.0, pp.rr_fric, k.r_roll,
+                                             rolling_fn<L>(pp, k, c), k.wrel, dt, hm);
+        hr[q] = touch ? hm : 0.0;
+        m_roll = touch ? hm : 0.0;
+        if constexpr (E) e_roll += touch ? er : 0.0;
+      }
+      const double fn = touch ? c.fn : 0.0, fs = touch ? c.fs : 0.0;
+      // Force on i: -fn n + fs t, t = (-ny, nx); -F on j.
+      ofx[q] = -fn * nx - fs * ny;
+      ofy[q] = -fn * ny + fs * nx;
+      omi[q] = ai * fs + m_roll;
+      omj[q] = aj * fs - m_roll;
+      if constexpr (E) {
+        e_dash += touch ? c.e_dashpot : 0.0;
+        e_fric += touch ? c.e_friction : 0.0;
+      }
+    }
+    e_dash_out += e_dash;
+    e_fric_out += e_fric;
+    e_roll_out += e_roll;
+  };
 
 #pragma omp parallel for schedule(static)
   for (std::int64_t b = 0; b < nb; ++b) {
-    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
-    const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
-    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
-      const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i], ri = rad[i];
-      const double imi = im[i];
-      const PairParams* row_params = single ? table : table + mat[i] * nm;
-      double sfx = 0.0, sfy = 0.0, smz = 0.0;
-      for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) {
-        const std::uint32_t j = jj[q];
-        const double dx = x[j] - xi, dy = y[j] - yi;
-        const double rj = rad[j];
-        const double rsum = ri + rj;
-        const double d2 = dx * dx + dy * dy;
-        const double imsum = imi + im[j];
-        if (d2 >= rsum * rsum || imsum == 0.0) {  // apart, or two fixed particles
-          ht[q] = 0.0;
-          if constexpr (Rolling) hr[q] = 0.0;
-          ofx[q] = 0.0;
-          ofy[q] = 0.0;
-          omj[q] = 0.0;
-          continue;
-        }
-        const double d = std::sqrt(d2);
-        // One division for both 1/d and m_eff = 1/(1/m_i + 1/m_j).
-        const double inv_both = 1.0 / (d * imsum);
-        const double inv = imsum * inv_both;
-        const double nx = dx * inv, ny = dy * inv;
-        ContactKinematics k;
-        k.meff = d * inv_both;
-        k.overlap = rsum - d;
-        const double ai = lever_arm<L>(ri, k.overlap), aj = lever_arm<L>(rj, k.overlap);
-        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-        k.vn = dvx * nx + dvy * ny;
-        k.vt = -dvx * ny + dvy * nx - (w[j] * aj + wi * ai);
-        k.wrel = wi - w[j];
-        k.r_min = std::min(ri, rj);
-        k.r_sum = rsum;
-        k.r_roll = ri * rj / rsum;
-        const PairParams& pp = single ? table[0] : row_params[mat[j]];
-        ContactForce c = law_force<L, E>(pp, k, ht[q], dt);
-        if constexpr (Rolling) {
-          if (pp.rr_fric > 0.0) {
-            const double kr = law_kr<L>(pp, k);
-            e_roll += rolling::update<E>(kr, pp.rr_fric, k.r_roll, rolling_fn<L>(pp, k, c),
-                                         k.wrel, dt, hr[q]);
-            c.m_roll = hr[q];
-          }
-        }
-        // Force on i: -fn n + fs t, t = (-ny, nx).
-        const double fxi = -c.fn * nx - c.fs * ny;
-        const double fyi = -c.fn * ny + c.fs * nx;
-        sfx += fxi;
-        sfy += fyi;
-        smz += ai * c.fs + c.m_roll;
-        ofx[q] = fxi;
-        ofy[q] = fyi;
-        omj[q] = aj * c.fs - c.m_roll;
-        if constexpr (E) {
-          e_dash += c.e_dashpot;
-          e_fric += c.e_friction;
-        }
-      }
-      fx[i] = sfx;
-      fy[i] = sfy;
-      mz[i] = smz;
-    }
+    double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
+    const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
+    const std::size_t q1 = std::min(np, q0 + kBlock);
+    if (nm == 1)
+      block(q0, q1, [&pp0](std::uint16_t, std::uint16_t) -> const PairParams& { return pp0; },
+            e_dash, e_fric, e_roll);
+    else
+      block(q0, q1,
+            [table, nm](std::uint16_t a, std::uint16_t c) -> const PairParams& {
+              return table[a * nm + c];
+            },
+            e_dash, e_fric, e_roll);
     if constexpr (E) {
       blk_dashpot_[b] += e_dash;
       blk_friction_[b] += e_fric;
@@ -431,7 +445,12 @@ void Simulation::particle_pass() {
     double* wfy = blk_wfy.data() + b * npoly;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
-      double fx = p_.fx[i], fy = p_.fy[i], mz = p_.moment[i];
+      double fx = 0.0, fy = 0.0, mz = 0.0;
+      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
+        fx += pairs_.out_fx[q];
+        fy += pairs_.out_fy[q];
+        mz += pairs_.out_mi[q];
+      }
       // Reactions of the pairs in which i is the partner j.
       for (std::uint32_t c = pairs_.col_start[i]; c < pairs_.col_start[i + 1]; ++c) {
         const std::uint32_t q = pairs_.col_pair[c];
