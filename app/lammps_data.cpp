@@ -6,7 +6,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace runout::app {
 
@@ -60,8 +59,21 @@ LammpsData read_lammps_data(const std::string& path) {
   std::getline(in, raw);  // title line
   ++lineno;
   enum class Section { Header, Atoms, Velocities, Other } section = Section::Header;
-  std::unordered_map<std::int64_t, std::size_t> index;
+  // Velocities are matched to atoms by id: write_data lists them in the Atoms order, so the
+  // same position is tried first, then a binary search over the atoms sorted by id.
+  bool sorted_by_id = false;
   std::size_t velocities = 0;
+  auto find_atom = [&](std::int64_t id, std::size_t hint) -> LammpsAtom* {
+    if (hint < d.atoms.size() && d.atoms[hint].id == id) return &d.atoms[hint];
+    if (!sorted_by_id) {
+      std::sort(d.atoms.begin(), d.atoms.end(),
+                [](const LammpsAtom& a, const LammpsAtom& b) { return a.id < b.id; });
+      sorted_by_id = true;
+    }
+    auto it = std::lower_bound(d.atoms.begin(), d.atoms.end(), id,
+                               [](const LammpsAtom& a, std::int64_t v) { return a.id < v; });
+    return it != d.atoms.end() && it->id == id ? &*it : nullptr;
+  };
   while (std::getline(in, raw)) {
     ++lineno;
     const auto tok = split(strip_comment(raw));
@@ -102,17 +114,15 @@ LammpsData read_lammps_data(const std::string& path) {
         a.y = number(tok[5], lineno, "y");
         if (a.diameter <= 0.0) fail(lineno, "diameter " + std::string(tok[2]) + " must be > 0");
         if (a.density <= 0.0) fail(lineno, "density " + std::string(tok[3]) + " must be > 0");
-        if (!index.emplace(a.id, d.atoms.size()).second)
-          fail(lineno, "atom id " + std::to_string(a.id) + " appears twice");
         d.atoms.push_back(a);
         break;
       }
       case Section::Velocities: {
         if (tok.size() < 7) fail(lineno, "velocity line needs id vx vy vz wx wy wz");
         const auto id = integer(tok[0], lineno, "id");
-        const auto it = index.find(id);
-        if (it == index.end()) fail(lineno, "velocity for unknown atom id " + std::to_string(id));
-        LammpsAtom& a = d.atoms[it->second];
+        LammpsAtom* found = find_atom(id, velocities);
+        if (found == nullptr) fail(lineno, "velocity for unknown atom id " + std::to_string(id));
+        LammpsAtom& a = *found;
         a.vx = number(tok[1], lineno, "vx");
         a.vy = number(tok[2], lineno, "vy");
         a.omega_z = number(tok[6], lineno, "wz");
@@ -129,6 +139,9 @@ LammpsData read_lammps_data(const std::string& path) {
                      std::to_string(d.atoms.size()));
   std::sort(d.atoms.begin(), d.atoms.end(),
             [](const LammpsAtom& a, const LammpsAtom& b) { return a.id < b.id; });
+  for (std::size_t k = 1; k < d.atoms.size(); ++k)
+    if (d.atoms[k].id == d.atoms[k - 1].id)
+      throw std::runtime_error(path + ": atom id " + std::to_string(d.atoms[k].id) + " appears twice");
   return d;
 }
 

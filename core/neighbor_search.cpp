@@ -65,8 +65,18 @@ void Simulation::build_wall_grid() {
     ymin = std::min(ymin, w_.vy[k]);
     ymax = std::max(ymax, w_.vy[k]);
   }
+  // Only the region the particles occupy needs candidates: clip the grid to it.
+  if (p_.size() > 0) {
+    const auto [pxmin, pxmax] = std::minmax_element(p_.x.begin(), p_.x.end());
+    const auto [pymin, pymax] = std::minmax_element(p_.y.begin(), p_.y.end());
+    xmin = std::max(xmin, *pxmin - reach);
+    xmax = std::min(xmax, *pxmax + reach);
+    ymin = std::max(ymin, *pymin - reach);
+    ymax = std::min(ymax, *pymax + reach);
+  }
+  if (xmin > xmax || ymin > ymax) return;  // no wall near any particle
   const Grid g = make_grid(xmin - reach, xmax + reach, ymin - reach, ymax + reach,
-                           2.0 * reach, std::max<std::size_t>(4 * p_.size(), 1 << 16));
+                           2.0 * reach, std::max<std::size_t>(p_.size(), 1 << 12));
   wg_x0_ = g.x0;
   wg_y0_ = g.y0;
   wg_h_ = g.h;
@@ -130,130 +140,120 @@ void Simulation::rebuild() {
     for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // 2. Optionally re-order the particles in cell order for cache locality. new_index maps
-  //    an index of the previous lists to the current one.
-  std::vector<std::uint32_t> new_index(n);
-  std::iota(new_index.begin(), new_index.end(), 0u);
-  std::vector<std::uint32_t> old_index = new_index;  // current index -> previous index
+  // 2. Optionally re-order the particles in cell order for cache locality. old_index maps
+  //    a current index to the one the previous lists used.
+  std::vector<std::uint32_t> old_index(n);
+  std::iota(old_index.begin(), old_index.end(), 0u);
   const bool reorder = s_.reorder_every > 0 &&
                        (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
   if (reorder) {
     p_.reorder(sorted);
-    old_index = sorted;
-    for (std::size_t k = 0; k < n; ++k) new_index[sorted[k]] = static_cast<std::uint32_t>(k);
+    old_index.swap(sorted);
 #pragma omp parallel for schedule(static)
     for (std::int64_t k = 0; k < ni; ++k)
       cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
     std::iota(sorted.begin(), sorted.end(), 0u);
   }
 
-  // 3. Previous pair history, keyed by (lo, hi) in current indices and bucketed by lo.
+  // 3. The previous list keeps only what carries history over (rows, partners, history);
+  //    its force buffers go first, so that the two lists never coexist whole (peak memory).
   const bool had_lists = pairs_.row_start.size() == n + 1;
-  std::vector<std::uint32_t> ob_start(n + 1, 0), ob_j;
-  std::vector<double> ob_t, ob_r;
-  if (had_lists) {
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q)
-        if (pairs_.hist_t[q] != 0.0 || (rolling_ && pairs_.hist_r[q] != 0.0)) {
-          const std::uint32_t lo = std::min(new_index[i], new_index[pairs_.j[q]]);
-          ++ob_start[lo + 1];
-          ++kept;
-        }
-    std::partial_sum(ob_start.begin(), ob_start.end(), ob_start.begin());
-    ob_j.resize(kept);
-    ob_t.resize(kept);
-    if (rolling_) ob_r.resize(kept);
-    std::vector<std::uint32_t> fill(ob_start.begin(), ob_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q)
-        if (pairs_.hist_t[q] != 0.0 || (rolling_ && pairs_.hist_r[q] != 0.0)) {
-          const std::uint32_t a = new_index[i], b = new_index[pairs_.j[q]];
-          const std::uint32_t slot = fill[std::min(a, b)]++;
-          ob_j[slot] = std::max(a, b);
-          ob_t[slot] = pairs_.hist_t[q];
-          if (rolling_) ob_r[slot] = pairs_.hist_r[q];
-        }
-  }
-
-  // The previous list is no longer needed: free it before building the next one, so the
-  // two never coexist (peak memory).
+  PairList old;
+  old.row_start.swap(pairs_.row_start);
+  old.j.swap(pairs_.j);
+  old.hist_t.swap(pairs_.hist_t);
+  old.hist_r.swap(pairs_.hist_r);
   pairs_ = PairList{};
+  // History of the pair (a, b) in current indices, or zeros: rows of the previous list hold
+  // partners in ascending order, keyed by previous indices.
+  auto old_history = [&](std::uint32_t a, std::uint32_t b, double& ht, double& hr) {
+    const std::uint32_t oa = old_index[a], ob = old_index[b];
+    const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
+    for (std::uint32_t q = old.row_start[lo]; q < old.row_start[lo + 1]; ++q) {
+      if (old.j[q] < hi) continue;
+      if (old.j[q] == hi) {
+        ht = old.hist_t[q];
+        if (rolling_) hr = old.hist_r[q];
+      }
+      return;
+    }
+  };
 
-  // 4. New half list: each thread scans a contiguous range of rows into its own buffer;
-  //    the buffers are joined in thread order, so the list does not depend on the count.
+  // 4. New half list, in two passes over contiguous row ranges: count, then fill straight
+  //    into the final arrays (no per-thread copies, for peak memory). Rows are sorted by j,
+  //    so the list does not depend on the thread count.
   PairList next;
   next.row_start.assign(n + 1, 0);
   const int nthreads = omp_get_max_threads();
-  std::vector<std::vector<std::uint32_t>> buf_j(nthreads);
-  std::vector<std::vector<double>> buf_t(nthreads), buf_r(nthreads);
-  std::vector<std::size_t> buf_offset(nthreads + 1, 0);
   const double skin = skin_;
+  // When the particles are stored in cell order, j > i means a cell with an index no smaller
+  // than i's: only half of the 3x3 stencil needs scanning.
+  const bool half_stencil = reorder;
+  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& row) {
+    row.clear();
+    const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
+    const std::int64_t own = cell_of[i];
+    const std::int64_t cxi = g.col(own), cyi = g.row(own);
+    for (std::int64_t cy = std::max<std::int64_t>(cyi - 1, 0); cy <= std::min(cyi + 1, g.ny - 1); ++cy)
+      for (std::int64_t cx = std::max<std::int64_t>(cxi - 1, 0); cx <= std::min(cxi + 1, g.nx - 1); ++cx) {
+        const std::int64_t c64 = g.index(cx, cy);
+        if (half_stencil && c64 < own) continue;
+        const std::size_t c = static_cast<std::size_t>(c64);
+        for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
+          const std::uint32_t j = sorted[s];
+          if (j <= i) continue;
+          const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
+          const double cut = ri + p_.radius[j] + skin;
+          if (dx * dx + dy * dy < cut * cut) row.push_back(j);
+        }
+      }
+    std::sort(row.begin(), row.end());
+  };
 #pragma omp parallel num_threads(nthreads)
   {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
-    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
-    auto& bj = buf_j[t];
-    auto& bt = buf_t[t];
-    auto& br = buf_r[t];
-    bj.reserve((i1 - i0) * 4);
     std::vector<std::uint32_t> row;
-    for (std::size_t i = i0; i < i1; ++i) {
-      const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
-      const std::int64_t cxi = g.col(cell_of[i]), cyi = g.row(cell_of[i]);
-      row.clear();
-      for (std::int64_t cy = std::max<std::int64_t>(cyi - 1, 0); cy <= std::min(cyi + 1, g.ny - 1); ++cy)
-        for (std::int64_t cx = std::max<std::int64_t>(cxi - 1, 0); cx <= std::min(cxi + 1, g.nx - 1); ++cx) {
-          const std::size_t c = static_cast<std::size_t>(g.index(cx, cy));
-          for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
-            const std::uint32_t j = sorted[s];
-            if (j <= i) continue;
-            const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
-            const double cut = ri + p_.radius[j] + skin;
-            if (dx * dx + dy * dy < cut * cut) row.push_back(j);
-          }
-        }
-      std::sort(row.begin(), row.end());
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < ni; ++i) {
+      scan_row(static_cast<std::size_t>(i), row);
       next.row_start[i + 1] = static_cast<std::uint32_t>(row.size());
+    }
+  }
+  std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
+  const std::size_t np = next.row_start[n];
+  next.i.resize(np);
+  next.j.resize(np);
+  next.hist_t.assign(np, 0.0);
+  if (rolling_) next.hist_r.assign(np, 0.0);
+#pragma omp parallel num_threads(nthreads)
+  {
+    std::vector<std::uint32_t> row;
+#pragma omp for schedule(static)
+    for (std::int64_t ii = 0; ii < ni; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      scan_row(i, row);
+      std::uint32_t q = next.row_start[i];
       for (const std::uint32_t j : row) {
-        double ht = 0.0, hr = 0.0;
-        if (had_lists)
-          for (std::uint32_t o = ob_start[i]; o < ob_start[i + 1]; ++o)
-            if (ob_j[o] == j) {
-              ht = ob_t[o];
-              if (rolling_) hr = ob_r[o];
-              break;
-            }
-        bj.push_back(j);
-        bt.push_back(ht);
-        if (rolling_) br.push_back(hr);
+        next.i[q] = static_cast<std::uint32_t>(i);
+        next.j[q] = j;
+        if (had_lists) {
+          double ht = 0.0, hr = 0.0;
+          old_history(static_cast<std::uint32_t>(i), j, ht, hr);
+          next.hist_t[q] = ht;
+          if (rolling_) next.hist_r[q] = hr;
+        }
+        ++q;
       }
     }
   }
-  for (int t = 0; t < nthreads; ++t) buf_offset[t + 1] = buf_offset[t] + buf_j[t].size();
-  const std::size_t np = buf_offset[nthreads];
-  std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
-  next.j.resize(np);
-  next.i.resize(np);
-  next.hist_t.resize(np);
-  if (rolling_) next.hist_r.resize(np);
-  for (int t = 0; t < nthreads; ++t) {
-    std::copy(buf_j[t].begin(), buf_j[t].end(), next.j.begin() + buf_offset[t]);
-    std::copy(buf_t[t].begin(), buf_t[t].end(), next.hist_t.begin() + buf_offset[t]);
-    if (rolling_) std::copy(buf_r[t].begin(), buf_r[t].end(), next.hist_r.begin() + buf_offset[t]);
-  }
-  buf_j.clear();
-  buf_t.clear();
-  buf_r.clear();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t r = 0; r < ni; ++r)
-    std::fill(next.i.begin() + next.row_start[r], next.i.begin() + next.row_start[r + 1],
-              static_cast<std::uint32_t>(r));
-  next.out_mi.assign(np, 0.0);
+  // The previous history is consumed, and so are the cell lists: free them before the
+  // force buffers are allocated.
+  old = PairList{};
+  std::vector<std::uint32_t>().swap(cell_of);
+  std::vector<std::uint32_t>().swap(cell_start);
+  std::vector<std::uint32_t>().swap(sorted);
   next.out_fx.assign(np, 0.0);
   next.out_fy.assign(np, 0.0);
+  next.out_mi.assign(np, 0.0);
   next.out_mj.assign(np, 0.0);
   // Column index: the pairs in which each particle is j, in pair order.
   next.col_start.assign(n + 1, 0);
@@ -334,8 +334,6 @@ void Simulation::rebuild() {
   }
   wc_ = std::move(wnext);
 
-  x0_ = p_.x;
-  y0_ = p_.y;
   max_disp_ = 0.0;
   wall_shift_ = 0.0;
   needs_rebuild_ = false;

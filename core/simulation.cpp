@@ -283,10 +283,8 @@ void Simulation::drift() {
   const double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  const double* __restrict x0 = x0_.data();
-  const double* __restrict y0 = y0_.data();
-  double d2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : d2max)
+  double v2max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2max)
   for (std::int64_t i = 0; i < n; ++i) {
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
@@ -294,10 +292,9 @@ void Simulation::drift() {
     w[i] += h * mz[i] * ii[i];
     x[i] += vx[i] * dt;
     y[i] += vy[i] * dt;
-    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-    d2max = std::max(d2max, dx * dx + dy * dy);
+    v2max = std::max(v2max, vx[i] * vx[i] + vy[i] * vy[i]);
   }
-  max_disp_ = std::sqrt(d2max);
+  max_disp_ += std::sqrt(v2max) * dt;
   double wall_step = 0.0;  // largest wall displacement this step [m]
   for (int k = 0; k < w_.polyline_count(); ++k) {
     const double ux = w_.velocity_x[k], uy = w_.velocity_y[k];

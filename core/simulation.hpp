@@ -108,9 +108,10 @@ class Simulation {
 
   PairList pairs_;
   WallList wc_;
-  std::vector<double> x0_, y0_;     ///< positions at the last list build [m]
   double wall_shift_ = 0.0;         ///< largest wall displacement since the last build [m]
-  double max_disp_ = 0.0;           ///< largest particle displacement since the last build [m]
+  /// Bound on the largest particle displacement since the last build: the sum over steps
+  /// of (largest speed x dt) [m]. Conservative, and needs no stored start positions.
+  double max_disp_ = 0.0;
   bool needs_rebuild_ = true;
   bool forces_ready_ = false;
   SearchStats stats_;
