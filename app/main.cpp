@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   // Large arrays (particle state, contact lists) are mapped directly and returned to the
   // system when freed: resident memory then follows what the solver holds, not glibc's
   // high-water mark after a contact-list rebuild.
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  mallopt(M_MMAP_THRESHOLD, 256 << 10);
   CLI::App app{"runout: debris-flow runout and hazard maps from slope cross-sections (2D DEM)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "runout 0.1.0");
