@@ -13,7 +13,7 @@ packages=(
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(lammps openmpi-bin hyperfine)
+  packages+=(lammps openmpi-bin python3)
 fi
 
 missing=()

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Side-by-side kernel benchmark: runout against LAMMPS on the same machine, same time.
+
+Runs ../shared/bench/lammps/in.bench (dam break of a settled slab on a 30 degree incline)
+with LAMMPS and the same scene with `runout bench`, interleaved, and reports medians and
+ratios of particle-steps per second, the 1 -> 2 thread speed-up, peak memory per particle
+and the front advance (max x of the particle centres, end minus start) after 5000 steps.
+
+usage: bench/kernel_vs_lammps.py [--sizes 5000 20000 80000] [--reps 3] [--steps 2000]
+                                 [--front-steps 5000] [--out bench/results/FILE.json]
+Needs the data files from bench/lammps/prep.sh (made here if missing) and `lmp`, `mpirun`.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+DECKS = Path(os.environ.get("LAMMPS_DECKS", REPO.parent / "shared" / "bench" / "lammps"))
+RUNOUT = REPO / "build" / "bin" / "runout"
+
+
+def run_lammps(data_dir, n, law, steps, ranks):
+    log = data_dir / f"lmp_{n}_{law}_{ranks}.log"
+    cmd = ["lmp", "-in", "in.bench", "-var", "N", str(n), "-var", "model", law,
+           "-var", "nsteps", str(steps), "-log", str(log), "-screen", "none"]
+    if ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--bind-to", "none", "-np", str(ranks)] + cmd
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(cmd, cwd=data_dir, check=True, env=env, stdout=subprocess.DEVNULL)
+    text = log.read_text()
+    loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", text).group(1))
+    # thermo rows: step atoms ke c_xmax c_cavg
+    rows = re.findall(r"^\s*(\d+)\s+(\d+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s*$",
+                      text, re.M)
+    xs = [float(r[3]) for r in rows]
+    return {"seconds": loop, "psps": n * steps / loop, "max_x_start": xs[0], "max_x_end": xs[-1]}
+
+
+def run_runout(data_dir, n, law, steps, threads):
+    out = subprocess.run([str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
+                          "--law", law, "--steps", str(steps), "--threads", str(threads)],
+                         check=True, capture_output=True, text=True).stdout
+    d = json.loads(out)
+    return {"seconds": d["seconds"], "psps": d["particle_steps_per_second"],
+            "max_x_start": d["max_x_start"], "max_x_end": d["max_x_end"],
+            "peak_bytes": d["peak_memory_bytes"], "baseline_bytes": d["baseline_memory_bytes"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[5000, 20000, 80000])
+    ap.add_argument("--laws", nargs="+", default=["hooke", "rolling"])
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=2000, help="steps of the timed runs")
+    ap.add_argument("--front-steps", type=int, default=5000, help="steps of the front check")
+    ap.add_argument("--data", type=Path, default=REPO / "build" / "bench-data")
+    ap.add_argument("--out", type=Path,
+                    default=REPO / "bench" / "results" / f"kernel-{datetime.date.today()}.json")
+    a = ap.parse_args()
+    for tool in ("lmp", "mpirun"):
+        if shutil.which(tool) is None:
+            sys.exit(f"error: '{tool}' not found: run scripts/setup.sh --bench")
+    if not RUNOUT.exists():
+        sys.exit(f"error: {RUNOUT} not found: run make build")
+    a.data.mkdir(parents=True, exist_ok=True)
+    missing = [n for n in a.sizes if not (a.data / f"block_{n}.data").exists()]
+    if missing:
+        subprocess.run([str(REPO / "bench" / "lammps" / "prep.sh"), str(a.data)] +
+                       [str(n) for n in missing], check=True)
+    shutil.copy(DECKS / "in.bench", a.data / "in.bench")
+
+    results = {"date": str(datetime.date.today()), "machine": platform.node(),
+               "cpu": next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+                            if l.startswith("model name")), "?"),
+               "nproc": os.cpu_count(), "steps": a.steps, "reps": a.reps, "cases": []}
+    for n in a.sizes:
+        for law in a.laws:
+            case = {"particles": n, "law": law}
+            for threads in (1, 2):
+                ours, peer = [], []
+                for _ in range(a.reps):  # interleaved: both see the same machine state
+                    ours.append(run_runout(a.data, n, law, a.steps, threads))
+                    peer.append(run_lammps(a.data, n, law, a.steps, threads))
+                case[f"runout_psps_{threads}"] = statistics.median(r["psps"] for r in ours)
+                case[f"lammps_psps_{threads}"] = statistics.median(r["psps"] for r in peer)
+                case[f"runout_all_{threads}"] = [r["psps"] for r in ours]
+                case[f"lammps_all_{threads}"] = [r["psps"] for r in peer]
+                if threads == 1:
+                    case["bytes_per_particle"] = statistics.median(
+                        (r["peak_bytes"] - r["baseline_bytes"]) / n for r in ours)
+                    case["raw_bytes_per_particle"] = statistics.median(r["peak_bytes"] / n for r in ours)
+            f_ours = run_runout(a.data, n, law, a.front_steps, 2)
+            f_peer = run_lammps(a.data, n, law, a.front_steps, 2)
+            case["front_runout_m"] = f_ours["max_x_end"] - f_ours["max_x_start"]
+            case["front_lammps_m"] = f_peer["max_x_end"] - f_peer["max_x_start"]
+            results["cases"].append(case)
+            print(json.dumps(case), flush=True)
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    a.out.write_text(json.dumps(results, indent=1))
+
+    print(f"\n{results['date']}, {results['cpu']}, {results['nproc']} cores; "
+          f"medians of {a.reps} interleaved runs of {a.steps} steps; front after {a.front_steps} steps\n")
+    print("| N | law | runout 1T | LAMMPS 1 rank | ratio | runout 2T | LAMMPS 2 ranks | ratio | "
+          "runout 1->2 | B/particle | front runout | front LAMMPS | diff |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for c in results["cases"]:
+        r1 = c["runout_psps_1"] / c["lammps_psps_1"]
+        r2 = c["runout_psps_2"] / c["lammps_psps_2"]
+        sp = c["runout_psps_2"] / c["runout_psps_1"]
+        df = (c["front_runout_m"] - c["front_lammps_m"]) / c["front_lammps_m"] * 100
+        print(f"| {c['particles']} | {c['law']} | {c['runout_psps_1']:.3g} | {c['lammps_psps_1']:.3g} | "
+              f"{r1:.2f} | {c['runout_psps_2']:.3g} | {c['lammps_psps_2']:.3g} | {r2:.2f} | {sp:.2f} | "
+              f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
+              f"{df:+.2f} % |")
+
+
+if __name__ == "__main__":
+    main()
