@@ -19,9 +19,7 @@ include(CompilerOptions)
 include(Dependencies)
 
 add_subdirectory(core)
-if(EXISTS ${PROJECT_SOURCE_DIR}/profiles/CMakeLists.txt AND NOT RUNOUT_SKIP_PROFILES)
-  add_subdirectory(profiles)
-endif()
+add_subdirectory(profiles)
 add_subdirectory(app)
 
 if(RUNOUT_BUILD_TESTS)

@@ -7,4 +7,5 @@ add_executable(runout_core_tests
   test_determinism.cpp
 )
 target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
-gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "${RUNOUT_TEST_ENV}")

@@ -1,0 +1,157 @@
+// `runout prepare --profile CSV --out DIR`: a cross-section to what the kernel simulates.
+// Reads the profile, simplifies it, builds the soil body over [--from, --to], packs it with
+// disks, settles it under gravity (dry) and reports whether it stands. Writes walls.csv,
+// particles.csv and prepare.json in DIR.
+#include "app/cmd_prepare.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/output_files.hpp"
+#include "core/material.hpp"
+#include "profiles/profile_csv.hpp"
+#include "profiles/slope.hpp"
+
+namespace runout::app {
+
+namespace {
+
+struct PrepareOptions {
+  std::string profile;
+  std::string out;
+  double from_m = 0.0;
+  double to_m = 210.0;
+  double soil_thickness_m = 1.6;
+  double dmin_m = 0.6;
+  double dmax_m = 1.0;
+  double porosity = 0.15;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool settle = true;
+};
+
+// Table 3 of the paper ('linear pbond' field parameters) without the bond, which the
+// kernel does not model yet: density 1570 kg/m3, emod 20 MPa, kratio 2, fric 0.3,
+// dp_nratio 0.2.
+core::Material table3_unbonded() {
+  core::Material m;
+  m.name = "malin_field_unbonded";
+  m.density = 1570.0;
+  m.emod = 20e6;
+  m.kratio = 2.0;
+  m.fric = 0.3;
+  m.dp_nratio = 0.2;
+  m.dp_sratio = 0.0;
+  return m;
+}
+
+int run_prepare(const PrepareOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  const profiles::Profile profile = profiles::read_profile_csv(o.profile);
+  profiles::SlopeOptions so;
+  so.x_begin_m = o.from_m;
+  so.x_end_m = o.to_m;
+  so.use_profile_bedrock = false;
+  so.soil_thickness_m = o.soil_thickness_m;
+  so.packing.r_min_m = 0.5 * o.dmin_m;
+  so.packing.r_max_m = 0.5 * o.dmax_m;
+  so.packing.target_porosity = o.porosity;
+  so.packing.seed = o.seed;
+  so.density = 1570.0;
+  profiles::PackedSlope slope = profiles::build_slope(profile, so);
+  const double t_pack = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  core::MaterialTable mats;
+  mats.add(table3_unbonded());
+  nlohmann::json report = {
+      {"profile", o.profile},
+      {"profile_provenance", profile.comments},
+      {"soil_body", {{"from_m", o.from_m}, {"to_m", o.to_m}, {"area_m2", slope.body.area_m2},
+                     {"soil_thickness_vertical_m", o.soil_thickness_m},
+                     {"min_thickness_m", slope.body.min_thickness_m}}},
+      {"ground_simplification", {{"max_perpendicular_deviation_m", slope.ground_deviation.perpendicular_m},
+                                 {"max_vertical_deviation_m", slope.ground_deviation.vertical_m}}},
+      {"packing", {{"particles", slope.particles.size()}, {"porosity", slope.packing.porosity},
+                   {"target_porosity", slope.packing.target_porosity},
+                   {"within_tolerance", slope.packing.within_tolerance},
+                   {"max_overlap_ratio", slope.packing.max_overlap_ratio},
+                   {"note", slope.packing.note}, {"seconds", t_pack}}},
+      {"material", "paper Table 3 without the parallel bond (bonds are not modelled yet)"},
+  };
+  if (o.settle) {
+    profiles::SettleOptions st;
+    const auto t1 = std::chrono::steady_clock::now();
+    const profiles::SettleReport r = profiles::settle(slope, mats, st);
+    report["settle"] = {{"converged", r.converged}, {"stands_dry", r.stands}, {"steps", r.steps},
+                        {"simulated_s", r.time_s}, {"kinetic_J", r.kinetic_J},
+                        {"threshold_J", r.threshold_J},
+                        {"max_displacement_m", r.max_displacement_m},
+                        {"hold_displacement_m", r.hold_displacement_m},
+                        {"hold_limit_m", r.hold_limit_m},
+                        {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()}};
+  }
+
+  const std::filesystem::path dir(o.out);
+  make_output_dir(dir);
+  write_atomically(dir / "walls.csv", [&](std::ostream& f) {
+    f << "# wall polylines of " << o.profile << " (x, y in m)\nwall,vertex,x_m,y_m\n";
+    f << std::setprecision(10);
+    for (int k = 0; k < slope.walls.polyline_count(); ++k)
+      for (int v = slope.walls.first_vertex[k]; v < slope.walls.first_vertex[k + 1]; ++v)
+        f << k << ',' << v - slope.walls.first_vertex[k] << ',' << slope.walls.vx[v] << ','
+          << slope.walls.vy[v] << '\n';
+  });
+  write_atomically(dir / "particles.csv", [&](std::ostream& f) {
+    f << "# packed" << (o.settle ? " and settled" : "") << " slope of " << o.profile
+      << "\nid,x_m,y_m,radius_m,zone,grid_column,grid_row\n";
+    f << std::setprecision(10);
+    const auto& p = slope.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      f << p.id[i] << ',' << p.x[i] << ',' << p.y[i] << ',' << p.radius[i] << ','
+        << slope.zone[i] << ',' << slope.grid_column[i] << ',' << slope.grid_row[i] << '\n';
+  });
+  write_atomically(dir / "prepare.json", [&](std::ostream& f) { f << report.dump(2) << '\n'; });
+  std::cout << report.dump(2) << "\nwrote " << (dir / "walls.csv").string() << ", "
+            << (dir / "particles.csv").string() << ", " << (dir / "prepare.json").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_prepare_command(CLI::App& app) {
+  auto o = std::make_shared<PrepareOptions>();
+  auto* cmd = app.add_subcommand(
+      "prepare", "A profile to walls and a packed, settled slope (walls.csv, particles.csv, prepare.json)");
+  cmd->add_option("--profile", o->profile, "profile CSV (station and elevation columns with units)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->add_option("--from", o->from_m, "soil body start station [m]")->capture_default_str();
+  cmd->add_option("--to", o->to_m, "soil body end station [m]")->capture_default_str();
+  cmd->add_option("--soil-thickness", o->soil_thickness_m,
+                  "vertical soil thickness [m] (GSI: 1.5-1.6 m failed at Malin)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--dmin", o->dmin_m, "smallest particle diameter [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--dmax", o->dmax_m, "largest particle diameter [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--porosity", o->porosity, "target 2D porosity [-] (paper Table 3: 0.15)")
+      ->check(CLI::Range(0.05, 0.6))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "packing seed")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "OpenMP threads (0 = all)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("!--no-settle", o->settle, "skip settling under gravity");
+  cmd->callback([o]() {
+    if (o->dmin_m > o->dmax_m)
+      throw CLI::ValidationError("--dmin", "dmin " + std::to_string(o->dmin_m) +
+                                               " m exceeds dmax " + std::to_string(o->dmax_m) + " m");
+    throw CLI::RuntimeError(run_prepare(*o));
+  });
+}
+
+}  // namespace runout::app

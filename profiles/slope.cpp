@@ -1,0 +1,129 @@
+#include "profiles/slope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace runout::profiles {
+
+PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
+  PackedSlope s;
+  const Polyline original{profile.x, profile.z};
+  Simplified g = simplify(original, opt.simplify_tolerance_m);
+  s.ground = std::move(g.line);
+  s.ground_deviation = g.deviation;
+
+  Polyline base;
+  if (opt.slip_surface || (opt.use_profile_bedrock && profile.bedrock)) {
+    const Polyline raw =
+        opt.slip_surface ? *opt.slip_surface : Polyline{profile.x, *profile.bedrock};
+    Simplified b = simplify(raw, opt.simplify_tolerance_m);
+    base = std::move(b.line);
+    s.base_deviation = b.deviation;
+  } else {
+    base = offset_down(s.ground, opt.soil_thickness_m);
+  }
+
+  // One particle diameter (the largest) must fit everywhere in the body.
+  s.body = build_body(s.ground, base, opt.x_begin_m, opt.x_end_m, 2.0 * opt.packing.r_max_m);
+  s.wall_lines = make_wall_lines(s.ground, s.body, opt.end_wall_height_m);
+  s.wall_ids = add_walls(s.walls, s.wall_lines, opt.wall_material);
+  s.segment_zones = zones_by_inclination(s.ground, opt.zone_breaks_deg);
+  s.markers = place_markers(profile.markers, s.ground);
+
+  s.packing = pack_polygon(s.body.px, s.body.pz, opt.packing);
+  const std::size_t n = s.packing.size();
+  s.particles.reserve(n);
+  s.zone.resize(n);
+  s.grid_column.resize(n);
+  s.grid_row.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = s.packing.x[i], y = s.packing.y[i];
+    const auto id = s.particles.add(x, y, s.packing.r[i], opt.density, opt.particle_material);
+    s.zone[id] = zone_at(s.ground, s.segment_zones, x);
+    s.grid_column[id] = static_cast<int>(std::floor((x - opt.x_begin_m) / opt.grid_column_m));
+    s.grid_row[id] = static_cast<int>(std::floor((s.ground.at(x) - y) / opt.grid_row_m));
+  }
+  return s;
+}
+
+namespace {
+
+// Positions indexed by particle id (the kernel reorders particles).
+void positions_by_id(const core::Particles& p, std::vector<double>& x, std::vector<double>& y) {
+  x.resize(p.size());
+  y.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    x[p.id[k]] = p.x[k];
+    y[p.id[k]] = p.y[k];
+  }
+}
+
+// Largest distance between two id-indexed position sets; returns it and its id.
+double max_distance(const std::vector<double>& xa, const std::vector<double>& ya,
+                    const std::vector<double>& xb, const std::vector<double>& yb,
+                    std::uint32_t& who) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < xa.size(); ++i) {
+    const double d = std::hypot(xb[i] - xa[i], yb[i] - ya[i]);
+    if (d > worst) {
+      worst = d;
+      who = static_cast<std::uint32_t>(i);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
+                    const SettleOptions& opt) {
+  SettleReport rep;
+  core::Settings st = opt.settings;
+  st.local_damping = opt.local_damping;
+  std::vector<double> x0, y0, x1, y1, x2, y2;
+  positions_by_id(slope.particles, x0, y0);
+  double mass = 0.0, rmin = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < slope.particles.size(); ++i) {
+    mass += slope.particles.mass[i];
+    rmin = std::min(rmin, slope.particles.radius[i]);
+  }
+  const double g = std::hypot(st.gravity_x, st.gravity_y);
+  rep.threshold_J = opt.kinetic_fraction * mass * g * slope.body.mean_thickness_m;
+  rep.hold_limit_m = opt.hold_displacement_m > 0.0 ? opt.hold_displacement_m : 0.01 * rmin;
+
+  core::Simulation sim(slope.particles, slope.walls, materials, st);
+  const std::uint64_t every = std::max<std::uint64_t>(1, opt.check_every);
+  int quiet = 0;
+  while (rep.steps < opt.max_steps) {
+    sim.run(every);
+    rep.steps += every;
+    rep.kinetic_J = sim.energy().kinetic();
+    quiet = rep.kinetic_J < rep.threshold_J ? quiet + 1 : 0;
+    if (quiet >= std::max(1, opt.quiet_checks)) {
+      rep.converged = true;
+      break;
+    }
+  }
+  positions_by_id(sim.particles(), x1, y1);
+  rep.max_displacement_m = max_distance(x0, y0, x1, y1, rep.max_displacement_id);
+  if (rep.converged) {
+    sim.run(static_cast<std::uint64_t>(std::ceil(opt.hold_time_s / sim.dt())));
+    positions_by_id(sim.particles(), x2, y2);
+    std::uint32_t who = 0;
+    rep.hold_displacement_m = max_distance(x1, y1, x2, y2, who);
+    rep.kinetic_J = sim.energy().kinetic();
+  }
+  rep.time_s = sim.time();
+  rep.stands = rep.converged && rep.hold_displacement_m < rep.hold_limit_m;
+
+  // Back to id order so the tags stay parallel.
+  core::Particles p = sim.particles();
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) order[p.id[k]] = static_cast<std::uint32_t>(k);
+  p.reorder(order);
+  slope.particles = std::move(p);
+  return rep;
+}
+
+}  // namespace runout::profiles

@@ -1,0 +1,101 @@
+#pragma once
+// A profile turned into a DEM scene: simplified ground, the soil body, walls, a disk
+// packing of the body with per-disk tags, and a settling run under gravity.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/material.hpp"
+#include "core/particles.hpp"
+#include "core/simulation.hpp"
+#include "core/walls.hpp"
+#include "profiles/geometry.hpp"
+#include "profiles/packing.hpp"
+#include "profiles/profile_csv.hpp"
+
+namespace runout::profiles {
+
+struct SlopeOptions {
+  double x_begin_m = 0.0;  ///< soil body start station [m]
+  double x_end_m = 0.0;    ///< soil body end station [m]
+  /// Base of the body, first that applies: slip_surface; the profile's bedrock (if
+  /// use_profile_bedrock); else ground minus soil_thickness_m (vertical).
+  std::optional<Polyline> slip_surface;
+  bool use_profile_bedrock = true;
+  double soil_thickness_m = 1.6;       ///< vertical [m]; GSI: 1.5-1.6 m failed at Malin
+  double simplify_tolerance_m = 0.05;  ///< perpendicular, applied to ground and base [m]
+  double end_wall_height_m = 5.0;      ///< domain-end walls above the terrain ends [m]
+  std::vector<double> zone_breaks_deg{15.0, 25.0, 35.0};  ///< see zones_by_inclination()
+  double grid_column_m = 10.0;  ///< tag grid: column width along x from x_begin [m]
+  double grid_row_m = 0.5;      ///< tag grid: row height by depth below the ground [m]
+  PackingOptions packing;
+  double density = 1570.0;  ///< particle density [kg/m^3] (paper Table 3)
+  std::uint16_t particle_material = 0;
+  std::uint16_t wall_material = 0;
+};
+
+struct PackedSlope {
+  Polyline ground;             ///< simplified ground over the whole profile
+  Deviation ground_deviation;  ///< of the original ground from `ground`
+  Deviation base_deviation;    ///< of the original base from the simplified base
+  SoilBody body;
+  WallLines wall_lines;
+  WallIds wall_ids;
+  std::vector<int> segment_zones;  ///< zone of each `ground` segment
+  std::vector<GroundMarker> markers;
+  Packing packing;            ///< report (and the disks, also in `particles`)
+  core::Particles particles;  ///< disks in id order (id k at index k)
+  core::Walls walls;
+  // Tags, parallel to the particles by id.
+  std::vector<int> zone;         ///< inclination zone of the ground above the disk
+  std::vector<int> grid_column;  ///< floor((x - x_begin) / grid_column_m)
+  std::vector<int> grid_row;     ///< floor(depth below ground / grid_row_m)
+};
+
+/// Simplifies, builds the body and walls, packs the body and tags the disks.
+/// Throws ProfileError.
+PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt);
+
+struct SettleOptions {
+  double local_damping = 0.7;  ///< PFC local damping alpha (PFC's default value 0.7)
+  /// Settled when kinetic energy < kinetic_fraction * M g h, with M the total mass, g the
+  /// gravity magnitude and h the body's mean vertical thickness (area / length): the
+  /// potential-energy scale of the layer collapsing onto its base. 1e-9, not 1e-6: for
+  /// 270 disks of 0.6-1.0 m in 1.6 m of soil, 1e-6 M g h is 3 J, which lets one 450 kg
+  /// disk still move at 0.1 m/s; 1e-9 bounds it to 4 mm/s.
+  double kinetic_fraction = 1e-9;
+  std::uint64_t max_steps = 200000;
+  std::uint64_t check_every = 100;  ///< steps between energy checks
+  /// Consecutive checks below the threshold needed (local damping makes the kinetic
+  /// energy of a rearranging packing dip close to zero at turning points).
+  int quiet_checks = 10;
+  /// After settling, the run continues for hold_time_s; the slope stands when no disk
+  /// moves farther than hold_displacement_m in that time (<= 0: 1 % of the smallest
+  /// radius). A slope that fails accelerates: a block on a plane inclined at theta with
+  /// friction mu moves 0.5 g (sin theta - mu cos theta) t^2 in t, 0.3 m in 1 s at 20 deg
+  /// with mu = 0.3; settling compaction of a loose packing stops.
+  double hold_time_s = 1.0;
+  double hold_displacement_m = 0.0;
+  core::Settings settings;  ///< law, time step, gravity; local damping is overridden
+};
+
+struct SettleReport {
+  bool converged = false;  ///< kinetic energy fell below the threshold
+  bool stands = false;     ///< converged, and still during the hold
+  std::uint64_t steps = 0;
+  double time_s = 0.0;
+  double kinetic_J = 0.0;           ///< at the end [J per m of width]
+  double threshold_J = 0.0;         ///< kinetic_fraction * M g h [J per m]
+  double max_displacement_m = 0.0;  ///< largest displacement while settling [m]
+  std::uint32_t max_displacement_id = 0;
+  double hold_displacement_m = 0.0;  ///< largest displacement during the hold [m]
+  double hold_limit_m = 0.0;         ///< the limit it was compared with [m]
+};
+
+/// Settles the packed slope under gravity with local damping; writes the settled state
+/// back to slope.particles (id order). Throws core::InputError if the kernel refuses
+/// the scene.
+SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
+                    const SettleOptions& opt);
+
+}  // namespace runout::profiles

@@ -1,0 +1,109 @@
+// Profile -> packed slope -> settled slope, on the inferred Malin section.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/material.hpp"
+#include "profiles/slope.hpp"
+
+namespace rp = runout::profiles;
+
+namespace {
+
+rp::Profile malin() {
+  return rp::read_profile_csv(std::string(RUNOUT_DATA_DIR) + "/malin_profile_inferred.csv");
+}
+
+// Paper Table 3 (field scale), without the parallel bonds the kernel does not have yet:
+// density 1570 kg/m^3, emod 20 MPa, kratio 2.0, dp_nratio 0.2, fric 0.3.
+runout::core::MaterialTable table3() {
+  runout::core::Material m;
+  m.name = "malin_soil_table3";
+  m.density = 1570.0;
+  m.emod = 20e6;
+  m.kratio = 2.0;
+  m.dp_nratio = 0.2;
+  m.fric = 0.3;
+  runout::core::MaterialTable t;
+  t.add(m);
+  return t;
+}
+
+rp::SlopeOptions stretch(double x0, double x1) {
+  rp::SlopeOptions o;
+  o.x_begin_m = x0;
+  o.x_end_m = x1;
+  o.soil_thickness_m = 1.6;  // GSI: 1.5-1.6 m failed
+  o.packing.r_min_m = 0.3;   // d = 0.6-1.0 m (Table 3)
+  o.packing.r_max_m = 0.5;
+  return o;
+}
+
+}  // namespace
+
+TEST(Slope, MalinSourceZoneBuildsWallsPackingAndTags) {
+  const rp::Profile p = malin();
+  const rp::PackedSlope s = rp::build_slope(p, stretch(0.0, 210.0));
+  const std::size_t n = s.particles.size();
+  ASSERT_GT(n, 300u);
+  EXPECT_EQ(s.zone.size(), n);
+  EXPECT_EQ(s.grid_column.size(), n);
+  // The body: 210 m of 1.6 m (vertical) soil; area = 1.6 * 210 m^2 up to rounding.
+  EXPECT_NEAR(s.body.area_m2, 1.6 * 210.0, 1e-6);
+  // Zones by inclination along x = 0..210: 40 deg (4), 30 deg (3), 20 deg (2).
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = s.particles.x[i];
+    const int expected = x < 60.0 ? 4 : x < 170.0 ? 3 : 2;
+    EXPECT_EQ(s.zone[i], expected) << "x = " << x;
+    EXPECT_GE(s.grid_row[i], 0);
+    EXPECT_LE(s.grid_row[i], 3);  // depth < 1.6 m in 0.5 m rows
+    EXPECT_EQ(s.grid_column[i], static_cast<int>(std::floor(x / 10.0)));
+  }
+  // Terrain wall: from the hilltop (x = -150) to the far bank (x = 385), plus two ends.
+  EXPECT_EQ(s.walls.polyline_count(), 3);
+  EXPECT_EQ(s.wall_lines.terrain.x.front(), -150.0);
+  EXPECT_EQ(s.wall_lines.terrain.x.back(), 385.0);
+  // The inferred profile is made of straight segments: simplification changes nothing.
+  EXPECT_LE(s.ground_deviation.perpendicular_m, 0.05);
+  EXPECT_EQ(s.markers.size(), p.markers.size());
+}
+
+TEST(Slope, SettledMalinBenchStands) {
+  // Lower zone 2, the 10 deg village bench (x = 220-320 m), 1.6 m of dry, unbonded soil.
+  // tan 10 deg = 0.18 < fric 0.3: by the infinite-slope criterion (factor of safety
+  // tan(phi) / tan(theta), dry cohesionless soil) the layer can stand.
+  rp::PackedSlope s = rp::build_slope(malin(), stretch(220.0, 320.0));
+  ASSERT_GT(s.particles.size(), 100u);
+  rp::SettleOptions so;
+  so.max_steps = 100000;
+  const rp::SettleReport r = rp::settle(s, table3(), so);
+  // Negligible kinetic energy: below 1e-9 M g h (see SettleOptions::kinetic_fraction)
+  // for 10 consecutive checks, and still so after the 1 s hold.
+  EXPECT_TRUE(r.converged) << "KE " << r.kinetic_J << " J after " << r.steps << " steps";
+  EXPECT_LT(r.kinetic_J, r.threshold_J);
+  // Stands: during the 1 s hold no disk moves 1 % of r_min (3 mm); a failing layer would
+  // accelerate and move decimetres in that time.
+  EXPECT_TRUE(r.stands) << "hold displacement " << r.hold_displacement_m << " m";
+  EXPECT_LT(r.hold_displacement_m, r.hold_limit_m);
+  // Settling itself compacts the loose two-disk layer (porosity about 0.3, see the
+  // packing note): disks drop into gaps and the layer shortens against the toe step, by
+  // up to about 1.2 m. No disk runs out (a failure on the bench would carry disks tens of
+  // metres to the toe). Bound: 3 m, about two layer thicknesses.
+  EXPECT_LT(r.max_displacement_m, 3.0) << "disk " << r.max_displacement_id;
+  // Back in id order, tags still parallel.
+  for (std::size_t i = 0; i < s.particles.size(); ++i) EXPECT_EQ(s.particles.id[i], i);
+}
+
+TEST(Slope, DryUnbondedFortyDegreeSourceFails) {
+  // Zone 4 (40 deg, x = 0-60 m): tan 40 deg = 0.84 > fric 0.3, factor of safety 0.36;
+  // without the paper's parallel bonds the dry layer cannot stand and runs out.
+  rp::PackedSlope s = rp::build_slope(malin(), stretch(0.0, 60.0));
+  rp::SettleOptions so;
+  so.max_steps = 20000;  // 13.6 s of simulated time at the automatic time step
+  const rp::SettleReport r = rp::settle(s, table3(), so);
+  EXPECT_FALSE(r.stands);
+  // Runs over the 1.6 m toe step and down the 30 deg zone 3: more than 10 m.
+  EXPECT_GT(r.max_displacement_m, 10.0);
+}
