@@ -95,3 +95,25 @@ TEST(Energy, BalanceClosesWithHookeLaw) {
   ASSERT_GT(e.dissipated(), 0.0);
   EXPECT_LT(std::abs(e.balance() - e0), 0.01 * e.dissipated());
 }
+
+// The stated stable limit is a true limit for a dense, frictional, undamped pile: at 0.9x
+// of it the total energy never grows (it can only be dissipated by friction) and stays
+// finite. Tolerance: 1e-3 of the released energy for the Verlet oscillation of the total.
+TEST(Energy, StableAtNineTenthsOfTheLimit) {
+  Settings probe;
+  Material mat = linear_material(1e7, 0.5, 0.0);
+  Simulation first = box_of_disks(mat, 12, 12, 1.0, probe);
+  Settings s;
+  s.dt = 0.9 * first.stable_dt();
+  Simulation sim = box_of_disks(mat, 12, 12, 1.0, s);
+  const double e0 = sim.energy().balance();
+  const double scale = std::abs(sim.energy().potential) + sim.energy().kinetic();
+  double worst_growth = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    sim.run(400);
+    const Energy e = sim.energy();
+    ASSERT_TRUE(std::isfinite(e.balance()));
+    worst_growth = std::max(worst_growth, (e.kinetic() + e.potential + e.strain) - e0);
+  }
+  EXPECT_LT(worst_growth, 1e-3 * scale);
+}
