@@ -9,6 +9,7 @@ namespace runout::core {
 
 struct PairList {
   std::vector<std::uint32_t> row_start;  ///< N+1: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<std::uint32_t> i;          ///< P: the owner of the row (the SIMD pair loop needs it per pair)
   std::vector<std::uint32_t> j;          ///< P: the partner, j > i
   std::vector<double> hist_t;            ///< P: tangential history (Linear: shear force [N]; Hooke: shear displacement [m])
   std::vector<double> hist_r;            ///< P: rolling moment on i [N m]; empty without rolling resistance

@@ -220,6 +220,7 @@ void Simulation::rebuild() {
   }
   std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
   const std::size_t np = next.row_start[n];
+  next.i.resize(np);
   next.j.resize(np);
   next.hist_t.assign(np, 0.0);
   if (rolling_) next.hist_r.assign(np, 0.0);
@@ -232,6 +233,7 @@ void Simulation::rebuild() {
       scan_row(i, row);
       std::uint32_t q = next.row_start[i];
       for (const std::uint32_t j : row) {
+        next.i[q] = static_cast<std::uint32_t>(i);
         next.j[q] = j;
         if (had_lists) {
           double ht = 0.0, hr = 0.0;

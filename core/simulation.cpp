@@ -321,8 +321,7 @@ void Simulation::pair_pass() {
   const double* rad_ = p_.radius.data();
   const double* im_ = p_.inv_mass.data();
   const std::uint16_t* mat_p = p_.material.data();
-  const std::uint32_t* rows_ = pairs_.row_start.data();
-  const std::size_t nrows = p_.size();
+  const std::uint32_t* ii_ = pairs_.i.data();
   const std::uint32_t* jj_ = pairs_.j.data();
   double* ht_ = pairs_.hist_t.data();
   double* hr_ = Rolling ? pairs_.hist_r.data() : nullptr;
@@ -336,22 +335,12 @@ void Simulation::pair_pass() {
 
   auto block = [=](std::size_t q0, std::size_t q1, auto params, double& e_dash_out,
                    double& e_fric_out, double& e_roll_out) {
-    // Row owner of each pair of the block, from the row offsets (kept in L1, not stored).
-    std::uint32_t owner[kBlock];
-    {
-      std::size_t r = static_cast<std::size_t>(
-          std::upper_bound(rows_, rows_ + nrows + 1, static_cast<std::uint32_t>(q0)) - rows_ - 1);
-      for (std::size_t q = q0; q < q1; ++q) {
-        while (rows_[r + 1] <= q) ++r;
-        owner[q - q0] = static_cast<std::uint32_t>(r);
-      }
-    }
     // Local restrict copies: the vectoriser does not see through the closure.
     const double* __restrict x = x_, * __restrict y = y_, * __restrict vx = vx_,
                              * __restrict vy = vy_, * __restrict w = om_, * __restrict rad = rad_,
                              * __restrict im = im_;
     const std::uint16_t* __restrict mat = mat_p;
-    const std::uint32_t* __restrict ii = owner - q0, * __restrict jj = jj_;
+    const std::uint32_t* __restrict ii = ii_, * __restrict jj = jj_;
     double* __restrict ht = ht_, * __restrict hr = hr_, * __restrict ofx = ofx_,
                        * __restrict ofy = ofy_, * __restrict omi = omi_, * __restrict omj = omj_;
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
