@@ -30,4 +30,26 @@ struct WallList {
   [[nodiscard]] std::size_t size() const { return feature.size(); }
 };
 
+/// Parallel bonds: persistent, independent of the neighbour list (a bond holds until it
+/// breaks, however far its disks move). Indices are current; the kernel remaps them when it
+/// re-orders particles.
+struct BondList {
+  std::vector<std::uint32_t> i, j;        ///< B: bonded particles
+  std::vector<double> fn, fs, mb;         ///< B: bond state, see contact_bond.hpp [N, N, N m]
+  std::vector<double> out_fx, out_fy;     ///< B: force on i at the last evaluation [N]
+  std::vector<double> out_mi, out_mj;     ///< B: moments on i and j [N m]
+  std::vector<std::uint8_t> failed;       ///< B: 0, or the bond::Failure of the last step
+  std::vector<std::uint32_t> start;       ///< N+1: bonds of particle k are index[start[k] .. start[k+1])
+  std::vector<std::uint32_t> index;       ///< 2B
+  [[nodiscard]] std::size_t size() const { return i.size(); }
+};
+
+/// A bond that broke: when, where (the bond's mid-point), which disks (ids), and how.
+struct BondBreak {
+  double time_s = 0.0;
+  double x = 0.0, y = 0.0;     ///< [m]
+  std::uint32_t id_i = 0, id_j = 0;
+  std::uint8_t mode = 0;       ///< 1 tension, 2 shear (bond::Failure)
+};
+
 }  // namespace runout::core

@@ -13,16 +13,18 @@ struct Energy {
   double dissipated_friction = 0.0;    ///< Coulomb slip [J]
   double dissipated_rolling = 0.0;     ///< rolling-resistance slip [J]
   double dissipated_local_damping = 0.0;  ///< PFC local (non-viscous) damping [J]
+  double released_bond_breakage = 0.0;  ///< strain energy of bonds when they broke [J]
   double work_walls = 0.0;             ///< work done on the particles by moving walls [J]
+  double work_external = 0.0;          ///< work of the external forces (Particles::fx_ext) [J]
 
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
   [[nodiscard]] double dissipated() const {
     return dissipated_dashpot + dissipated_friction + dissipated_rolling +
-           dissipated_local_damping;
+           dissipated_local_damping + released_bond_breakage;
   }
   /// Conserved quantity: constant in time up to integration error.
   [[nodiscard]] double balance() const {
-    return kinetic() + potential + strain + dissipated() - work_walls;
+    return kinetic() + potential + strain + dissipated() - work_walls - work_external;
   }
 };
 

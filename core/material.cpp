@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 
@@ -22,6 +23,14 @@ void validate(const Material& m, ContactLaw law) {
           "need a finite value > 0 kg/m^3");
   require(std::isfinite(m.fric) && m.fric >= 0.0, m, "fric", m.fric, "need >= 0");
   require(std::isfinite(m.rr_fric) && m.rr_fric >= 0.0, m, "rr_fric", m.rr_fric, "need >= 0");
+  require(std::isfinite(m.pb_emod) && m.pb_emod >= 0.0, m, "pb_emod", m.pb_emod, "need >= 0 Pa (0 = no bonds)");
+  if (m.pb_emod > 0.0) {
+    require(std::isfinite(m.pb_kratio) && m.pb_kratio > 0.0, m, "pb_kratio", m.pb_kratio, "need > 0");
+    require(std::isfinite(m.pb_ten) && m.pb_ten >= 0.0, m, "pb_ten", m.pb_ten, "need >= 0 Pa");
+    require(std::isfinite(m.pb_coh) && m.pb_coh >= 0.0, m, "pb_coh", m.pb_coh, "need >= 0 Pa");
+    require(m.pb_fa_deg >= 0.0 && m.pb_fa_deg < 90.0, m, "pb_fa_deg", m.pb_fa_deg,
+            "need 0 <= angle < 90 deg");
+  }
   if (law == ContactLaw::Linear) {
     require(std::isfinite(m.emod) && m.emod > 0.0, m, "emod", m.emod, "need a finite value > 0 Pa");
     require(std::isfinite(m.kratio) && m.kratio > 0.0, m, "kratio", m.kratio, "need > 0");
@@ -72,6 +81,14 @@ void MaterialTable::rebuild_pairs() {
       p.kroll = harmonic(A.kroll, B.kroll);
       p.fric = std::min(A.fric, B.fric);
       p.rr_fric = std::min(A.rr_fric, B.rr_fric);
+      // A bond forms only between two bonding materials; strengths take the weaker.
+      if (A.pb_emod > 0.0 && B.pb_emod > 0.0) {
+        p.pb_emod = harmonic(A.pb_emod, B.pb_emod);
+        p.pb_inv_kratio = 1.0 / (0.5 * (A.pb_kratio + B.pb_kratio));
+        p.pb_ten = std::min(A.pb_ten, B.pb_ten);
+        p.pb_coh = std::min(A.pb_coh, B.pb_coh);
+        p.pb_tan_fa = std::tan(std::min(A.pb_fa_deg, B.pb_fa_deg) * std::numbers::pi / 180.0);
+      }
     }
 }
 

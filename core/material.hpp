@@ -36,6 +36,12 @@ struct Material {
   // both laws
   double fric = 0.5;         ///< Coulomb friction coefficient [-]
   double rr_fric = 0.0;      ///< rolling friction coefficient mu_r (eqs. 6-7); 0 = no rolling resistance
+  // Linear parallel bond (paper eqs. 8-11, Table 3 names); pb_emod = 0: no bonds
+  double pb_emod = 0.0;      ///< bond effective modulus [Pa]
+  double pb_kratio = 2.0;    ///< bond normal-to-shear stiffness ratio [-]
+  double pb_ten = 0.0;       ///< bond tensile strength [Pa]
+  double pb_coh = 0.0;       ///< bond cohesion [Pa]
+  double pb_fa_deg = 0.0;    ///< bond friction angle [deg]
 };
 
 /// Contact parameters of one material pair, precomputed for the kernel.
@@ -52,6 +58,11 @@ struct PairParams {
   double kroll = 0.0;        ///< Hooke: rolling stiffness [N/m]
   double fric = 0.0;         ///< [-]
   double rr_fric = 0.0;      ///< [-]
+  double pb_emod = 0.0;      ///< bond modulus [Pa]; 0 = this pair does not bond
+  double pb_inv_kratio = 0.5;  ///< bond ks/kn [-]
+  double pb_ten = 0.0;       ///< [Pa]
+  double pb_coh = 0.0;       ///< [Pa]
+  double pb_tan_fa = 0.0;    ///< [-]
 };
 
 /// Materials and the symmetric table of their pair parameters. Unlike pairs combine as

@@ -155,6 +155,15 @@ void Simulation::rebuild() {
     std::iota(sorted.begin(), sorted.end(), 0u);
   }
 
+  // Bonds follow the re-ordering.
+  if (reorder && !bonds_.i.empty()) {
+    std::vector<std::uint32_t> new_index(n);
+    for (std::size_t k = 0; k < n; ++k) new_index[old_index[k]] = static_cast<std::uint32_t>(k);
+    for (auto& v : bonds_.i) v = new_index[v];
+    for (auto& v : bonds_.j) v = new_index[v];
+    build_bond_index();
+  }
+
   // 3. The previous list keeps only what carries history over (rows, partners, history);
   //    its force buffers go first, so that the two lists never coexist whole (peak memory).
   const bool had_lists = pairs_.row_start.size() == n + 1;
@@ -338,7 +347,7 @@ void Simulation::rebuild() {
   wall_shift_ = 0.0;
   needs_rebuild_ = false;
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
-  for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_})
+  for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_, &blk_ext_})
     v->resize(std::max(v->size(), nb), 0.0);
 }
 

@@ -58,6 +58,10 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
                   &inv_inertia})
     permute(*v, order, tmp);
+  if (!fx_ext.empty()) {
+    permute(fx_ext, order, tmp);
+    permute(fy_ext, order, tmp);
+  }
   std::vector<std::uint16_t> tmp16;
   permute(material, order, tmp16);
   std::vector<std::uint32_t> tmp32;

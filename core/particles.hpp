@@ -18,6 +18,8 @@ struct Particles {
   std::vector<double> inv_inertia; ///< 1/I, 0 for a fixed particle [1/(kg m^2)]
   std::vector<std::uint16_t> material;  ///< index into the material table
   std::vector<std::uint32_t> id;   ///< stable identifier; the kernel may reorder particles
+  /// Optional external force (loads, pore-water forces): empty, or one per particle [N].
+  std::vector<double> fx_ext, fy_ext;
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
 

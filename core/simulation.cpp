@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "core/contact_bond.hpp"
 #include "core/contact_hooke.hpp"
 #include "core/contact_linear.hpp"
 #include "core/contact_rolling.hpp"
@@ -96,6 +97,13 @@ double stable_time_step(const Particles& p, const Walls& w, const MaterialTable&
         kn = pp.kn;
         ks = pp.kt;
       }
+      // A parallel bond adds kn_bar A_bar = pb_emod 2 min(R1,R2)/(R1+R2) <= pb_emod in
+      // parallel with the contact, and kn_bar I_bar <= pb_emod R^2/3 in rotation.
+      if (pp.pb_emod > 0.0 && !wall_used[b]) {
+        kn += pp.pb_emod;
+        ks += pp.pb_emod * pp.pb_inv_kratio;
+        kroll_max[a] = std::max(kroll_max[a], pp.pb_emod / 3.0);
+      }
       kn_max[a] = std::max(kn_max[a], kn);
       ks_max[a] = std::max(ks_max[a], ks);
       if (pp.rr_fric > 0.0)
@@ -139,6 +147,10 @@ Simulation::Simulation(Particles particles, Walls walls, MaterialTable materials
                        " is undefined; " + std::to_string(mat_.size()) + " materials exist");
     r_max_ = std::max(r_max_, p_.radius[i]);
   }
+  if (!(p_.fx_ext.empty() && p_.fy_ext.empty()) && (p_.fx_ext.size() != n || p_.fy_ext.size() != n))
+    throw InputError("external forces: fx_ext and fy_ext need one value per particle (" +
+                     std::to_string(n) + "), got " + std::to_string(p_.fx_ext.size()) + " and " +
+                     std::to_string(p_.fy_ext.size()));
   for (int k = 0; k < w_.polyline_count(); ++k)
     if (w_.material[k] >= mat_.size())
       throw InputError("wall " + std::to_string(k) + ": material index " +
@@ -206,6 +218,22 @@ void Simulation::set_wall_velocity(int k, double vx, double vy) {
   w_.velocity_y[k] = vy;
 }
 
+void Simulation::set_external_force(std::uint32_t id, double fx, double fy) {
+  if (!(std::isfinite(fx) && std::isfinite(fy)))
+    throw InputError("external force on particle " + std::to_string(id) + " is not finite");
+  if (p_.fx_ext.empty()) {
+    p_.fx_ext.assign(p_.size(), 0.0);
+    p_.fy_ext.assign(p_.size(), 0.0);
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.id[i] == id) {
+      p_.fx_ext[i] = fx;
+      p_.fy_ext[i] = fy;
+      return;
+    }
+  throw InputError("external force: no particle with id " + std::to_string(id));
+}
+
 void Simulation::set_gravity(double gx, double gy) {
   s_.gravity_x = gx;
   s_.gravity_y = gy;
@@ -253,6 +281,7 @@ void Simulation::evaluate_forces() {
   const double dt = dt_;
   dt_ = 0.0;
   pair_pass<L, Rolling, E>();
+  if (!bonds_.i.empty()) bond_pass();
   particle_pass<L, Rolling, E, false>();
   dt_ = dt;
   forces_ready_ = true;
@@ -264,7 +293,9 @@ void Simulation::step_impl() {
   drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
   if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) rebuild();
   pair_pass<L, Rolling, E>();                // F(t+dt)
+  if (!bonds_.i.empty()) bond_pass();
   particle_pass<L, Rolling, E, true>();      // eq. 3: second half kick
+  if (!bonds_.i.empty()) remove_failed_bonds();
   time_ += dt_;
   ++stats_.steps;
 }
@@ -429,6 +460,7 @@ void Simulation::particle_pass() {
   const double dt = dt_, h = 0.5 * dt_;
   const double gx = s_.gravity_x, gy = s_.gravity_y;
   const double alpha = s_.local_damping;
+  const bool has_ext = !p_.fx_ext.empty();
   const int npoly = w_.polyline_count();
   const PairParams* __restrict table = mat_.pairs().data();
   const std::size_t nm = mat_.size();
@@ -437,7 +469,8 @@ void Simulation::particle_pass() {
 
 #pragma omp parallel for schedule(static)
   for (std::int64_t b = 0; b < nb; ++b) {
-    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0;
+    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
+                           e_ext = 0.0;
     double* wfx = blk_wfx.data() + b * npoly;
     double* wfy = blk_wfy.data() + b * npoly;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
@@ -455,6 +488,20 @@ void Simulation::particle_pass() {
         fy -= pairs_.out_fy[q];
         mz += pairs_.out_mj[q];
       }
+      // Parallel bonds.
+      if (!bonds_.start.empty())
+        for (std::uint32_t c = bonds_.start[i]; c < bonds_.start[i + 1]; ++c) {
+          const std::uint32_t k = bonds_.index[c];
+          if (bonds_.i[k] == i) {
+            fx += bonds_.out_fx[k];
+            fy += bonds_.out_fy[k];
+            mz += bonds_.out_mi[k];
+          } else {
+            fx -= bonds_.out_fx[k];
+            fy -= bonds_.out_fy[k];
+            mz += bonds_.out_mj[k];
+          }
+        }
       // Walls.
       const std::uint32_t w0 = wc_.start[i], w1 = wc_.start[i + 1];
       if (w0 != w1) {
@@ -540,6 +587,11 @@ void Simulation::particle_pass() {
           }
         }
       }
+      if (has_ext) {
+        fx += p_.fx_ext[i];
+        fy += p_.fy_ext[i];
+        if constexpr (E) e_ext += (p_.fx_ext[i] * p_.vx[i] + p_.fy_ext[i] * p_.vy[i]) * dt;
+      }
       const double im = p_.inv_mass[i];
       const bool mobile = im > 0.0;
       // PFC local damping: F_d = -alpha |F| sign(v), per component, F unbalanced (gravity in).
@@ -570,6 +622,7 @@ void Simulation::particle_pass() {
       blk_rolling_[b] += e_roll;
       blk_damping_[b] += e_damp;
       blk_walls_[b] += e_wall;
+      blk_ext_[b] += e_ext;
     }
   }
   for (int k = 0; k < npoly; ++k) {
@@ -587,7 +640,131 @@ void Simulation::particle_pass() {
     dissipated_.dissipated_rolling += sum_blocks(blk_rolling_);
     dissipated_.dissipated_local_damping += sum_blocks(blk_damping_);
     dissipated_.work_walls += sum_blocks(blk_walls_);
+    dissipated_.work_external += sum_blocks(blk_ext_);
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Parallel bonds
+
+std::size_t Simulation::install_bonds(double gap_m) {
+  if (!(gap_m >= 0.0) || !std::isfinite(gap_m))
+    throw InputError("bond gap = " + num(gap_m) + " m is invalid; need >= 0");
+  if (gap_m > skin_)
+    throw InputError("bond gap = " + num(gap_m) + " m exceeds the Verlet skin " + num(skin_) +
+                     " m: pairs that far apart are not listed; set Settings::skin >= the gap");
+  if (needs_rebuild_) rebuild();
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
+      const std::uint32_t j = pairs_.j[q];
+      if (mat_.pair(p_.material[i], p_.material[j]).pb_emod <= 0.0) continue;
+      const double d = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
+      if (d - p_.radius[i] - p_.radius[j] >= gap_m) continue;
+      bonds_.i.push_back(static_cast<std::uint32_t>(i));
+      bonds_.j.push_back(j);
+      ++added;
+    }
+  const std::size_t nb = bonds_.i.size();
+  for (auto* v : {&bonds_.fn, &bonds_.fs, &bonds_.mb, &bonds_.out_fx, &bonds_.out_fy,
+                  &bonds_.out_mi, &bonds_.out_mj})
+    v->resize(nb, 0.0);
+  bonds_.failed.resize(nb, 0);
+  build_bond_index();
+  forces_ready_ = false;
+  return added;
+}
+
+void Simulation::build_bond_index() {
+  const std::size_t n = p_.size(), nb = bonds_.size();
+  bonds_.start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < nb; ++k) {
+    ++bonds_.start[bonds_.i[k] + 1];
+    ++bonds_.start[bonds_.j[k] + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) bonds_.start[k + 1] += bonds_.start[k];
+  bonds_.index.resize(2 * nb);
+  std::vector<std::uint32_t> fill(bonds_.start.begin(), bonds_.start.end() - 1);
+  for (std::size_t k = 0; k < nb; ++k) {
+    bonds_.index[fill[bonds_.i[k]]++] = static_cast<std::uint32_t>(k);
+    bonds_.index[fill[bonds_.j[k]]++] = static_cast<std::uint32_t>(k);
+  }
+}
+
+void Simulation::bond_pass() {
+  // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
+  const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
+  const double dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < nb; ++k) {
+    const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
+    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double ri = p_.radius[i], rj = p_.radius[j];
+    const double nx = dx / d, ny = dy / d;
+    // Bond point in the middle of the gap (or overlap): lever arms from the two centres.
+    const double ai = 0.5 * (d + ri - rj), aj = 0.5 * (d + rj - ri);
+    const double dvx = p_.vx[j] - p_.vx[i], dvy = p_.vy[j] - p_.vy[i];
+    const double vn = dvx * nx + dvy * ny;
+    const double vt = -dvx * ny + dvy * nx - (p_.omega[j] * aj + p_.omega[i] * ai);
+    const double wrel = p_.omega[i] - p_.omega[j];
+    const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
+    const double kn = pp.pb_emod / (ri + rj);
+    const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+    const bond::Geometry g = bond::geometry(ri, rj);
+    bond::State st{bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]};
+    const bond::Failure f = bond::update(bp, g, st, vn, vt, wrel, dt);
+    bonds_.fn[k] = st.fn;
+    bonds_.fs[k] = st.fs;
+    bonds_.mb[k] = st.mb;
+    bonds_.failed[k] = static_cast<std::uint8_t>(f);
+    if (f != bond::Failure::None) st = bond::State{};  // a broken bond carries nothing
+    // Force on i: tension pulls i towards j (+n); shear along t.
+    bonds_.out_fx[k] = st.fn * nx - st.fs * ny;
+    bonds_.out_fy[k] = st.fn * ny + st.fs * nx;
+    bonds_.out_mi[k] = ai * st.fs + st.mb;
+    bonds_.out_mj[k] = aj * st.fs - st.mb;
+  }
+}
+
+void Simulation::remove_failed_bonds() {
+  std::size_t kept = 0;
+  const std::size_t nb = bonds_.size();
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (bonds_.failed[k]) {
+      const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
+      const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
+      const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);
+      const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+      dissipated_.released_bond_breakage += bond::strain_energy(
+          bp, bond::geometry(p_.radius[i], p_.radius[j]), {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
+      BondBreak b;
+      b.time_s = time_;
+      b.x = 0.5 * (p_.x[i] + p_.x[j]);
+      b.y = 0.5 * (p_.y[i] + p_.y[j]);
+      b.id_i = p_.id[i];
+      b.id_j = p_.id[j];
+      b.mode = bonds_.failed[k];
+      breaks_.push_back(b);
+      continue;
+    }
+    if (kept != k) {
+      bonds_.i[kept] = bonds_.i[k];
+      bonds_.j[kept] = bonds_.j[k];
+      bonds_.fn[kept] = bonds_.fn[k];
+      bonds_.fs[kept] = bonds_.fs[k];
+      bonds_.mb[kept] = bonds_.mb[k];
+    }
+    ++kept;
+  }
+  if (kept == nb) return;
+  for (auto* v : {&bonds_.fn, &bonds_.fs, &bonds_.mb, &bonds_.out_fx, &bonds_.out_fy,
+                  &bonds_.out_mi, &bonds_.out_mj})
+    v->resize(kept);
+  bonds_.i.resize(kept);
+  bonds_.j.resize(kept);
+  bonds_.failed.assign(kept, 0);
+  build_bond_index();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -604,6 +781,14 @@ Energy Simulation::energy() const {
     e.potential -= m * (s_.gravity_x * p_.x[i] + s_.gravity_y * p_.y[i]);
   }
   const std::size_t nm = mat_.size();
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
+    const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
+    const bond::Geometry g = bond::geometry(p_.radius[i], p_.radius[j]);
+    const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);
+    const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+    e.strain += bond::strain_energy(bp, g, {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
+  }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
       const std::uint32_t j = pairs_.j[q];

@@ -78,6 +78,17 @@ class Simulation {
   void set_gravity(double gx, double gy);
   /// Net force exerted by the particles on wall polyline k at the last evaluation [N].
   void wall_force(int k, double& fx, double& fy) const;
+  /// Installs a parallel bond (contact_bond.hpp) between every listed pair of bonding
+  /// materials whose surface gap is below gap_m [m] (overlapping pairs included). Needs
+  /// gap_m <= the Verlet skin. Returns the number of bonds installed.
+  std::size_t install_bonds(double gap_m);
+  [[nodiscard]] const BondList& bonds() const { return bonds_; }
+  /// Every bond that broke since the start, in the order they broke.
+  [[nodiscard]] const std::vector<BondBreak>& bond_breaks() const { return breaks_; }
+
+  /// External force on particle `id` [N] (allocates the optional per-particle arrays).
+  void set_external_force(std::uint32_t id, double fx, double fy);
+
   /// Marks the contact store stale (call after moving particles or changing radii by hand).
   void invalidate() { needs_rebuild_ = true; forces_ready_ = false; }
 
@@ -91,6 +102,9 @@ class Simulation {
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_pass();
   void drift();
+  void bond_pass();
+  void remove_failed_bonds();
+  void build_bond_index();
   void rebuild();
   void build_wall_grid();
 
@@ -108,6 +122,8 @@ class Simulation {
 
   PairList pairs_;
   WallList wc_;
+  BondList bonds_;
+  std::vector<BondBreak> breaks_;
   double wall_shift_ = 0.0;         ///< largest wall displacement since the last build [m]
   /// Bound on the largest particle displacement since the last build: the sum over steps
   /// of (largest speed x dt) [m]. Conservative, and needs no stored start positions.
@@ -124,7 +140,7 @@ class Simulation {
 
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.
-  std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_, blk_damping_, blk_walls_;
+  std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_, blk_damping_, blk_walls_, blk_ext_;
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
 };
