@@ -34,10 +34,11 @@ TEST(Bonds, CantileverDeflectsAsEulerBernoulli) {
   Settings s;
   s.gravity_y = 0.0;
   s.local_damping = 0.7;
+  s.dt_safety = 0.9;  // 0.9 of the stable limit is stable (Energy.StableAtNineTenthsOfTheLimit)
   Simulation sim(p, Walls{}, table_of(bonded_material(E, 1e12, 1e12, 0.0)), s);
   ASSERT_EQ(sim.install_bonds(0.01), static_cast<std::size_t>(N));
   sim.set_external_force(static_cast<std::uint32_t>(N), 0.0, -F);
-  sim.run(300000);
+  sim.run(120000);  // local damping settles the lowest mode (period ~10 s) in ~60 s
   double tip = 0.0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     if (sim.particles().id[i] == static_cast<std::uint32_t>(N)) tip = sim.particles().y[i];
