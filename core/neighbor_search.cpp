@@ -129,7 +129,7 @@ void Simulation::rebuild() {
   std::vector<std::uint32_t> cell_of(n);
   std::vector<std::uint32_t> cell_start(ncell + 1, 0);
   const std::int64_t ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
   for (std::int64_t i = 0; i < ni; ++i)
     cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
   for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
@@ -149,7 +149,7 @@ void Simulation::rebuild() {
   if (reorder) {
     p_.reorder(sorted);
     old_index.swap(sorted);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
     for (std::int64_t k = 0; k < ni; ++k)
       cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
     std::iota(sorted.begin(), sorted.end(), 0u);
@@ -193,7 +193,7 @@ void Simulation::rebuild() {
   //    so the list does not depend on the thread count.
   PairList next;
   next.row_start.assign(n + 1, 0);
-  const int nthreads = omp_get_max_threads();
+  const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   const double skin = skin_;
   // When the particles are stored in cell order, j > i means a cell with an index no smaller
   // than i's: only half of the 3x3 stencil needs scanning.

@@ -47,7 +47,7 @@ template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(v.size());
   const std::int64_t n = static_cast<std::int64_t>(order.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= 4096)
   for (std::int64_t k = 0; k < n; ++k) tmp[k] = v[order[k]];
   v.swap(tmp);
 }

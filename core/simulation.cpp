@@ -315,7 +315,7 @@ void Simulation::drift() {
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : v2max)
+#pragma omp parallel for schedule(static) reduction(max : v2max) if (n >= s_.parallel_min)
   for (std::int64_t i = 0; i < n; ++i) {
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
@@ -431,7 +431,7 @@ void Simulation::pair_pass() {
     e_roll_out += e_roll;
   };
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
   for (std::int64_t b = 0; b < nb; ++b) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
@@ -467,7 +467,7 @@ void Simulation::particle_pass() {
   std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
   std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= s_.parallel_min)
   for (std::int64_t b = 0; b < nb; ++b) {
     [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
                            e_ext = 0.0;
@@ -695,7 +695,7 @@ void Simulation::bond_pass() {
   // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
   const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
   const double dt = dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb >= s_.parallel_min)
   for (std::int64_t k = 0; k < nb; ++k) {
     const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];

@@ -25,6 +25,10 @@ struct Settings {
   bool track_energy = true;      ///< accumulate dissipated energy each step
   double max_initial_overlap = 0.1;  ///< allowed initial overlap / smaller radius [-]
   int reorder_every = 1;         ///< spatially re-sort particles every k-th list rebuild; 0 = never
+  /// Below this many particles (or pairs, bonds) a pass runs on one thread: the work is
+  /// smaller than the cost of waking and joining a second one. Results do not depend on
+  /// the thread count, so this changes only the speed.
+  std::int64_t parallel_min = 4096;
 };
 
 /// Counters of the neighbour search, for diagnostics and benchmarks.

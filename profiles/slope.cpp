@@ -83,16 +83,21 @@ SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
   st.local_damping = opt.local_damping;
   std::vector<double> x0, y0, x1, y1, x2, y2;
   positions_by_id(slope.particles, x0, y0);
-  double mass = 0.0, rmin = std::numeric_limits<double>::infinity();
+  double mass = 0.0, rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
   for (std::size_t i = 0; i < slope.particles.size(); ++i) {
     mass += slope.particles.mass[i];
     rmin = std::min(rmin, slope.particles.radius[i]);
+    rmax = std::max(rmax, slope.particles.radius[i]);
   }
   const double g = std::hypot(st.gravity_x, st.gravity_y);
   rep.threshold_J = opt.kinetic_fraction * mass * g * slope.body.mean_thickness_m;
   rep.hold_limit_m = opt.hold_displacement_m > 0.0 ? opt.hold_displacement_m : 0.01 * rmin;
 
+  if (opt.bond_gap_m > 0.0) {
+    st.skin = std::max(st.skin > 0.0 ? st.skin : 0.2 * rmax, opt.bond_gap_m);
+  }
   core::Simulation sim(slope.particles, slope.walls, materials, st);
+  if (opt.bond_gap_m > 0.0) rep.bonds_installed = sim.install_bonds(opt.bond_gap_m);
   const std::uint64_t every = std::max<std::uint64_t>(1, opt.check_every);
   int quiet = 0;
   while (rep.steps < opt.max_steps) {
@@ -115,7 +120,10 @@ SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
     rep.kinetic_J = sim.energy().kinetic();
   }
   rep.time_s = sim.time();
-  rep.stands = rep.converged && rep.hold_displacement_m < rep.hold_limit_m;
+  rep.bonds_intact = sim.bonds().size();
+  rep.settle_limit_m = opt.max_settle_displacement_m > 0.0 ? opt.max_settle_displacement_m : 4.0 * rmax;
+  rep.stands = rep.converged && rep.hold_displacement_m < rep.hold_limit_m &&
+               rep.max_displacement_m < rep.settle_limit_m;
 
   // Back to id order so the tags stay parallel.
   core::Particles p = sim.particles();

@@ -76,12 +76,21 @@ struct SettleOptions {
   /// with mu = 0.3; settling compaction of a loose packing stops.
   double hold_time_s = 1.0;
   double hold_displacement_m = 0.0;
+  /// Largest displacement while settling for the slope to count as standing [m]; <= 0:
+  /// twice the largest diameter. Settling compacts a loose packing by up to about a
+  /// diameter (docs/profiles.md); a slope that fails moves much farther.
+  double max_settle_displacement_m = 0.0;
   core::Settings settings;  ///< law, time step, gravity; local damping is overridden
+  /// > 0: install parallel bonds (between materials with pb_emod > 0) closer than this gap
+  /// [m] before settling, so the slope settles as the cemented soil it is (paper Table 3:
+  /// gap 0.1 m). The Verlet skin is raised to the gap if it is smaller.
+  double bond_gap_m = 0.0;
 };
 
 struct SettleReport {
   bool converged = false;  ///< kinetic energy fell below the threshold
-  bool stands = false;     ///< converged, and still during the hold
+  bool stands = false;     ///< converged, moved little while settling, and still during the hold
+  double settle_limit_m = 0.0;  ///< the settling displacement it was compared with [m]
   std::uint64_t steps = 0;
   double time_s = 0.0;
   double kinetic_J = 0.0;           ///< at the end [J per m of width]
@@ -90,6 +99,8 @@ struct SettleReport {
   std::uint32_t max_displacement_id = 0;
   double hold_displacement_m = 0.0;  ///< largest displacement during the hold [m]
   double hold_limit_m = 0.0;         ///< the limit it was compared with [m]
+  std::size_t bonds_installed = 0;
+  std::size_t bonds_intact = 0;      ///< at the end
 };
 
 /// Settles the packed slope under gravity with local damping; writes the settled state

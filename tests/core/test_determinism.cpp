@@ -32,6 +32,7 @@ Final run_collapse(int threads, int reorder_every, ContactLaw law) {
   s.law = law;
   s.dt = 2e-4;
   s.reorder_every = reorder_every;
+  s.parallel_min = 0;  // use every thread even for this small scene
   Simulation sim(p, w, table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.run(3000);
