@@ -9,4 +9,9 @@ add_executable(runout_core_tests
 )
 target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
 gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "-Determinism.*"
                      PROPERTIES ENVIRONMENT "${RUNOUT_TEST_ENV}")
+# The thread-count tests use two threads: run them alone, not beside another test.
+gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "Determinism.*"
+                     PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" RUN_SERIAL TRUE)

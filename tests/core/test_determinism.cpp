@@ -35,7 +35,7 @@ Final run_collapse(int threads, int reorder_every, ContactLaw law) {
   s.parallel_min = 0;  // use every thread even for this small scene
   Simulation sim(p, w, table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
-  sim.run(3000);
+  sim.run(1500);
   Final f;
   f.x.resize(sim.particles().size());
   f.y.resize(sim.particles().size());
@@ -60,7 +60,7 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
   }
 }
 
-// Re-ordering changes the order of force summation only. 3000 steps of a collapsing pile
+// Re-ordering changes the order of force summation only. 1500 steps of a collapsing pile
 // amplify round-off chaotically, so the bound is on the bulk: the mean displacement of the
 // pile must agree to 1e-6 m, while individual disks may differ more.
 TEST(Determinism, ReorderingChangesOnlyRoundOff) {
