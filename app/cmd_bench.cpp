@@ -7,10 +7,12 @@
 
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -33,6 +35,14 @@ struct BenchOptions {
   double density = 1570.0;
 };
 
+// Resident set now [bytes], from /proc/self/statm.
+std::size_t current_rss_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages_total = 0, pages_resident = 0;
+  statm >> pages_total >> pages_resident;
+  return pages_resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
 std::size_t peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -44,7 +54,7 @@ double max_x(const core::Particles& p) {
 }
 
 int run_bench(const BenchOptions& o) {
-  const std::size_t rss_start = peak_rss_bytes();
+  const std::size_t rss_start = current_rss_bytes();
   omp_set_num_threads(o.threads);
   core::Particles p;
   {

@@ -1,7 +1,7 @@
-// `runout prepare --profile CSV --out DIR`: a cross-section to what the kernel simulates.
-// Reads the profile, simplifies it, builds the soil body over [--from, --to], packs it with
-// disks, settles it under gravity (dry) and reports whether it stands. Writes walls.csv,
-// particles.csv and prepare.json in DIR.
+// `runout prepare SCENARIO --out DIR` (or `--profile CSV` with flags): a cross-section to
+// what the kernel simulates. Reads the profile, simplifies it, builds the soil body over the
+// source stretch, packs it with disks, settles it under gravity (dry) and reports whether it
+// stands. Writes walls.csv, particles.csv, walls.gpkg, slope.h5, slope.png and prepare.json.
 #include "app/cmd_prepare.hpp"
 
 #include <omp.h>
@@ -10,9 +10,15 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
+#include "app/io/geopackage.hpp"   // io outputs (walls.gpkg)
+#include "app/io/hdf5_slope.hpp"   // io outputs (slope.h5)
+#include "app/io/section_png.hpp"  // io outputs (slope.png)
 #include "app/output_files.hpp"
+#include "app/scenario/scenario.hpp"
 #include "core/material.hpp"
 #include "profiles/profile_csv.hpp"
 #include "profiles/slope.hpp"
@@ -22,6 +28,7 @@ namespace runout::app {
 namespace {
 
 struct PrepareOptions {
+  std::string scenario;  ///< scenario file; when given, it supplies everything below
   std::string profile;
   std::string out;
   double from_m = 0.0;
@@ -33,6 +40,14 @@ struct PrepareOptions {
   std::uint64_t seed = 1;
   int threads = 0;
   bool settle = true;
+  double settle_local_damping = 0.7;
+  std::vector<double> zone_breaks_deg{15.0, 25.0, 35.0};
+  double grid_column_m = 10.0;
+  double grid_row_m = 0.5;
+  std::optional<core::Material> material;  ///< from the scenario; else table3_unbonded()
+  std::vector<std::string> unsupported;    ///< material parts the kernel cannot model yet
+  double bond_gap_m = 0.0;                 ///< > 0: install parallel bonds before settling
+  std::string material_note = "paper Table 3 without the parallel bond (bonds are not modelled yet)";
 };
 
 // Table 3 of the paper ('linear pbond' field parameters) without the bond, which the
@@ -50,7 +65,46 @@ core::Material table3_unbonded() {
   return m;
 }
 
-int run_prepare(const PrepareOptions& o) {
+// Everything `prepare` needs from a scenario file: its first transect (a CSV profile),
+// [slope], the slope's material and [run].
+PrepareOptions from_scenario(const PrepareOptions& cli) {
+  const scenario::Scenario sc = scenario::load_scenario(cli.scenario);
+  if (!sc.slope) throw std::runtime_error(cli.scenario + ": has no [slope] section to prepare");
+  if (sc.transects.empty()) throw std::runtime_error(cli.scenario + ": has no [[transects]]");
+  const scenario::Transect& t = sc.transects.front();
+  if (!t.csv)
+    throw std::runtime_error(cli.scenario + ": transect '" + t.id +
+                             "' is a DEM line; sample it first with `runout transect` and name "
+                             "the CSV it writes");
+  PrepareOptions o = cli;
+  o.profile = t.csv->string();
+  const scenario::Slope& sl = *sc.slope;
+  o.from_m = sl.source_from_m;
+  o.to_m = sl.source_to_m;
+  o.soil_thickness_m = sl.soil_thickness_m;
+  o.zone_breaks_deg = sl.zone_breaks_deg;
+  o.grid_column_m = sl.grid_column_m;
+  o.grid_row_m = sl.grid_row_m;
+  const scenario::MaterialSpec& ms = sc.material(sl.material);
+  o.dmin_m = ms.dmin_m;
+  o.dmax_m = ms.dmax_m;
+  o.porosity = ms.porosity;
+  o.seed = sc.run.seed;
+  o.settle_local_damping = sc.run.settle_local_damping;
+  if (cli.threads == 0) o.threads = sc.run.threads;
+  const scenario::KernelMaterial km = scenario::to_kernel(ms);
+  if (km.law != core::ContactLaw::Linear)
+    throw std::runtime_error(cli.scenario + ": material '" + ms.name +
+                             "': prepare settles with the linear law; got another law");
+  o.material = km.material;
+  o.unsupported = km.unsupported;
+  if (ms.bonded()) o.bond_gap_m = ms.gap_m;
+  o.material_note = "material '" + ms.name + "' of " + cli.scenario;
+  return o;
+}
+
+int run_prepare(const PrepareOptions& cli) {
+  const PrepareOptions o = cli.scenario.empty() ? cli : from_scenario(cli);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   const profiles::Profile profile = profiles::read_profile_csv(o.profile);
@@ -63,12 +117,16 @@ int run_prepare(const PrepareOptions& o) {
   so.packing.r_max_m = 0.5 * o.dmax_m;
   so.packing.target_porosity = o.porosity;
   so.packing.seed = o.seed;
-  so.density = 1570.0;
+  so.zone_breaks_deg = o.zone_breaks_deg;
+  so.grid_column_m = o.grid_column_m;
+  so.grid_row_m = o.grid_row_m;
+  const core::Material material = o.material ? *o.material : table3_unbonded();
+  so.density = material.density;
   profiles::PackedSlope slope = profiles::build_slope(profile, so);
   const double t_pack = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   core::MaterialTable mats;
-  mats.add(table3_unbonded());
+  mats.add(material);
   nlohmann::json report = {
       {"profile", o.profile},
       {"profile_provenance", profile.comments},
@@ -82,10 +140,13 @@ int run_prepare(const PrepareOptions& o) {
                    {"within_tolerance", slope.packing.within_tolerance},
                    {"max_overlap_ratio", slope.packing.max_overlap_ratio},
                    {"note", slope.packing.note}, {"seconds", t_pack}}},
-      {"material", "paper Table 3 without the parallel bond (bonds are not modelled yet)"},
+      {"material", o.material_note},
+      {"material_parts_not_modelled", o.unsupported},
   };
   if (o.settle) {
     profiles::SettleOptions st;
+    st.local_damping = o.settle_local_damping;
+    st.bond_gap_m = o.bond_gap_m;
     const auto t1 = std::chrono::steady_clock::now();
     const profiles::SettleReport r = profiles::settle(slope, mats, st);
     report["settle"] = {{"converged", r.converged}, {"stands_dry", r.stands}, {"steps", r.steps},
@@ -94,6 +155,9 @@ int run_prepare(const PrepareOptions& o) {
                         {"max_displacement_m", r.max_displacement_m},
                         {"hold_displacement_m", r.hold_displacement_m},
                         {"hold_limit_m", r.hold_limit_m},
+                        {"settle_displacement_limit_m", r.settle_limit_m},
+                        {"bonds_installed", r.bonds_installed},
+                        {"bonds_intact", r.bonds_intact},
                         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()}};
   }
 
@@ -116,9 +180,29 @@ int run_prepare(const PrepareOptions& o) {
       f << p.id[i] << ',' << p.x[i] << ',' << p.y[i] << ',' << p.radius[i] << ','
         << slope.zone[i] << ',' << slope.grid_column[i] << ',' << slope.grid_row[i] << '\n';
   });
+  // --- io outputs: walls.gpkg, slope.h5, slope.png (app/io/, docs/outputs.md) ---
+  io::SlopeProvenance prov;
+  prov.profile = o.profile;
+  prov.profile_notes = profile.comments;
+  prov.soil_thickness_m = o.soil_thickness_m;
+  prov.r_min_m = so.packing.r_min_m;
+  prov.r_max_m = so.packing.r_max_m;
+  prov.seed = o.seed;
+  prov.density_kg_m3 = so.density;
+  prov.settled = o.settle;
+  prov.zone_breaks_deg = so.zone_breaks_deg;
+  prov.grid_column_m = so.grid_column_m;
+  prov.grid_row_m = so.grid_row_m;
+  const io::SlopeData data = io::slope_data(slope, std::move(prov));
+  io::write_walls_gpkg(dir / "walls.gpkg", data);
+  io::write_slope_h5(dir / "slope.h5", data);
+  io::write_section_png(dir / "slope.png", data);
+  // --- end io outputs ---
   write_atomically(dir / "prepare.json", [&](std::ostream& f) { f << report.dump(2) << '\n'; });
   std::cout << report.dump(2) << "\nwrote " << (dir / "walls.csv").string() << ", "
-            << (dir / "particles.csv").string() << ", " << (dir / "prepare.json").string() << "\n";
+            << (dir / "particles.csv").string() << ", " << (dir / "walls.gpkg").string() << ", "
+            << (dir / "slope.h5").string() << ", " << (dir / "slope.png").string() << ", "
+            << (dir / "prepare.json").string() << "\n";
   return 0;
 }
 
@@ -127,10 +211,15 @@ int run_prepare(const PrepareOptions& o) {
 void add_prepare_command(CLI::App& app) {
   auto o = std::make_shared<PrepareOptions>();
   auto* cmd = app.add_subcommand(
-      "prepare", "A profile to walls and a packed, settled slope (walls.csv, particles.csv, prepare.json)");
-  cmd->add_option("--profile", o->profile, "profile CSV (station and elevation columns with units)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      "prepare", "A profile to walls and a packed, settled slope (walls.csv, particles.csv, "
+                 "walls.gpkg, slope.h5, slope.png, prepare.json; see docs/outputs.md)");
+  auto* scn = cmd->add_option("scenario", o->scenario,
+                              "scenario file (TOML; see `runout help scenario`): supplies the "
+                              "profile, source stretch, soil thickness, material and seed")
+                  ->check(CLI::ExistingFile);
+  cmd->add_option("--profile", o->profile, "profile CSV (station and elevation columns with units), without a scenario")
+      ->check(CLI::ExistingFile)
+      ->excludes(scn);
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--from", o->from_m, "soil body start station [m]")->capture_default_str();
   cmd->add_option("--to", o->to_m, "soil body end station [m]")->capture_default_str();
@@ -147,6 +236,8 @@ void add_prepare_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "OpenMP threads (0 = all)")->check(CLI::Range(0, 1024));
   cmd->add_flag("!--no-settle", o->settle, "skip settling under gravity");
   cmd->callback([o]() {
+    if (o->scenario.empty() && o->profile.empty())
+      throw CLI::ValidationError("prepare", "give a SCENARIO file or --profile CSV");
     if (o->dmin_m > o->dmax_m)
       throw CLI::ValidationError("--dmin", "dmin " + std::to_string(o->dmin_m) +
                                                " m exceeds dmax " + std::to_string(o->dmax_m) + " m");

@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "app/cmd_bench.hpp"
+#include "app/cmd_help.hpp"
 #include "app/cmd_prepare.hpp"
+#include "app/cmd_transect.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -18,7 +20,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "runout 0.1.0");
   runout::app::add_bench_command(app);
+  runout::app::add_help_command(app);
   runout::app::add_prepare_command(app);
+  runout::app::add_transect_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

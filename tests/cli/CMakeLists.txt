@@ -14,3 +14,16 @@ add_test(NAME cli.help_on_every_subcommand COMMAND runout bench --help)
 add_test(NAME cli.bad_data_file_fails
          COMMAND runout bench --data ${CMAKE_CURRENT_SOURCE_DIR}/bad_block.data --steps 10)
 set_tests_properties(cli.bad_data_file_fails PROPERTIES WILL_FAIL TRUE)
+
+# `runout prepare` on the shipped Malin scenario: every output is written, and the bonded
+# material (paper Table 3) gets its parallel bonds.
+add_test(NAME cli.prepare_malin_scenario
+         COMMAND ${CMAKE_COMMAND} -DRUNOUT=$<TARGET_FILE:runout>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/malin.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/prepare_malin
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/prepare_smoke.cmake)
+set_tests_properties(cli.prepare_malin_scenario PROPERTIES ENVIRONMENT "${RUNOUT_TEST_ENV}")
+add_test(NAME cli.help_scenario COMMAND runout help scenario)
+set_tests_properties(cli.help_scenario PROPERTIES PASS_REGULAR_EXPRESSION "soil_thickness_m")
+add_test(NAME cli.prepare_needs_an_input COMMAND runout prepare --out ${CMAKE_CURRENT_BINARY_DIR}/none)
+set_tests_properties(cli.prepare_needs_an_input PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,21 @@
+# io: output files beside the CSVs - GeoPackage (GDAL/OGR), HDF5 (C++ API) and PNG (Cairo).
+# Kept apart from core/ and profiles/: only the app links these libraries.
+find_package(GDAL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_library(runout_io STATIC
+  atomic_file.cpp
+  slope_data.cpp
+  geopackage.cpp
+  hdf5_slope.cpp
+  section_png.cpp
+)
+add_library(runout::io ALIAS runout_io)
+target_include_directories(runout_io PUBLIC ${PROJECT_SOURCE_DIR})
+# HDF5::HDF5 (CMake's FindHDF5) carries ${HDF5_LIBRARIES}, which with COMPONENTS CXX holds
+# libhdf5_cpp and libhdf5, and ${HDF5_INCLUDE_DIRS} (Debian: /usr/include/hdf5/serial).
+target_link_libraries(runout_io
+  PUBLIC runout::profiles runout::options
+  PRIVATE GDAL::GDAL HDF5::HDF5 PkgConfig::CAIRO)
