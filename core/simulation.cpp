@@ -464,6 +464,32 @@ void Simulation::particle_pass() {
   const int npoly = w_.polyline_count();
   const PairParams* __restrict table = mat_.pairs().data();
   const std::size_t nm = mat_.size();
+  // Raw pointers: the loop stores to the particle arrays, and through member vectors the
+  // compiler would have to reload every data pointer after each store.
+  double* __restrict px = p_.x.data();
+  double* __restrict py = p_.y.data();
+  double* __restrict pvx = p_.vx.data();
+  double* __restrict pvy = p_.vy.data();
+  double* __restrict pw = p_.omega.data();
+  double* __restrict pfx = p_.fx.data();
+  double* __restrict pfy = p_.fy.data();
+  double* __restrict pmz = p_.moment.data();
+  const double* __restrict prad = p_.radius.data();
+  const double* __restrict pmass = p_.mass.data();
+  const double* __restrict pim = p_.inv_mass.data();
+  const double* __restrict pii = p_.inv_inertia.data();
+  const std::uint16_t* __restrict pmat = p_.material.data();
+  const double* __restrict fxe = p_.fx_ext.data();
+  const double* __restrict fye = p_.fy_ext.data();
+  const std::uint32_t* __restrict row_start = pairs_.row_start.data();
+  const std::uint32_t* __restrict col_start = pairs_.col_start.data();
+  const std::uint32_t* __restrict col_pair = pairs_.col_pair.data();
+  const double* __restrict ofx = pairs_.out_fx.data();
+  const double* __restrict ofy = pairs_.out_fy.data();
+  const double* __restrict omi = pairs_.out_mi.data();
+  const double* __restrict omj = pairs_.out_mj.data();
+  const std::uint32_t* __restrict wstart = wc_.start.data();
+  const bool has_bonds = !bonds_.start.empty();
   std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
   std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
 
@@ -476,20 +502,20 @@ void Simulation::particle_pass() {
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
       double fx = 0.0, fy = 0.0, mz = 0.0;
-      for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {
-        fx += pairs_.out_fx[q];
-        fy += pairs_.out_fy[q];
-        mz += pairs_.out_mi[q];
+      for (std::uint32_t q = row_start[i]; q < row_start[i + 1]; ++q) {
+        fx += ofx[q];
+        fy += ofy[q];
+        mz += omi[q];
       }
       // Reactions of the pairs in which i is the partner j.
-      for (std::uint32_t c = pairs_.col_start[i]; c < pairs_.col_start[i + 1]; ++c) {
-        const std::uint32_t q = pairs_.col_pair[c];
-        fx -= pairs_.out_fx[q];
-        fy -= pairs_.out_fy[q];
-        mz += pairs_.out_mj[q];
+      for (std::uint32_t c = col_start[i]; c < col_start[i + 1]; ++c) {
+        const std::uint32_t q = col_pair[c];
+        fx -= ofx[q];
+        fy -= ofy[q];
+        mz += omj[q];
       }
       // Parallel bonds.
-      if (!bonds_.start.empty())
+      if (has_bonds)
         for (std::uint32_t c = bonds_.start[i]; c < bonds_.start[i + 1]; ++c) {
           const std::uint32_t k = bonds_.index[c];
           if (bonds_.i[k] == i) {
@@ -503,9 +529,9 @@ void Simulation::particle_pass() {
           }
         }
       // Walls.
-      const std::uint32_t w0 = wc_.start[i], w1 = wc_.start[i + 1];
+      const std::uint32_t w0 = wstart[i], w1 = wstart[i + 1];
       if (w0 != w1) {
-        const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
+        const double xi = px[i], yi = py[i], ri = prad[i];
         // Contact test of candidate q; also gives the closest point.
         auto touches = [&](std::uint32_t q, double& cx, double& cy) {
           return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
@@ -555,15 +581,15 @@ void Simulation::particle_pass() {
           ContactKinematics k;
           k.overlap = ri - d;
           const double ai = lever_arm<L>(ri, k.overlap);
-          const double dvx = uwx - p_.vx[i], dvy = uwy - p_.vy[i];
+          const double dvx = uwx - pvx[i], dvy = uwy - pvy[i];
           k.vn = dvx * nx + dvy * ny;
-          k.vt = -dvx * ny + dvy * nx - p_.omega[i] * ai;
-          k.wrel = p_.omega[i];
-          k.meff = p_.inv_mass[i] > 0.0 ? 1.0 / p_.inv_mass[i] : 0.0;
+          k.vt = -dvx * ny + dvy * nx - pw[i] * ai;
+          k.wrel = pw[i];
+          k.meff = pim[i] > 0.0 ? 1.0 / pim[i] : 0.0;
           k.r_min = ri;
           k.r_sum = ri;
           k.r_roll = ri;
-          const PairParams& pp = table[p_.material[i] * nm + w_.material[poly]];
+          const PairParams& pp = table[pmat[i] * nm + w_.material[poly]];
           ContactForce c = law_force<L, E>(pp, k, wc_.hist_t[q], dt);
           if constexpr (Rolling) {
             if (pp.rr_fric > 0.0) {
@@ -588,31 +614,31 @@ void Simulation::particle_pass() {
         }
       }
       if (has_ext) {
-        fx += p_.fx_ext[i];
-        fy += p_.fy_ext[i];
-        if constexpr (E) e_ext += (p_.fx_ext[i] * p_.vx[i] + p_.fy_ext[i] * p_.vy[i]) * dt;
+        fx += fxe[i];
+        fy += fye[i];
+        if constexpr (E) e_ext += (fxe[i] * pvx[i] + fye[i] * pvy[i]) * dt;
       }
-      const double im = p_.inv_mass[i];
+      const double im = pim[i];
       const bool mobile = im > 0.0;
       // PFC local damping: F_d = -alpha |F| sign(v), per component, F unbalanced (gravity in).
       if (alpha > 0.0 && mobile) {
-        const double ux = fx + p_.mass[i] * gx, uy = fy + p_.mass[i] * gy;
-        const double dfx = -alpha * std::abs(ux) * ((p_.vx[i] > 0.0) - (p_.vx[i] < 0.0));
-        const double dfy = -alpha * std::abs(uy) * ((p_.vy[i] > 0.0) - (p_.vy[i] < 0.0));
-        const double dmz = -alpha * std::abs(mz) * ((p_.omega[i] > 0.0) - (p_.omega[i] < 0.0));
+        const double ux = fx + pmass[i] * gx, uy = fy + pmass[i] * gy;
+        const double dfx = -alpha * std::abs(ux) * ((pvx[i] > 0.0) - (pvx[i] < 0.0));
+        const double dfy = -alpha * std::abs(uy) * ((pvy[i] > 0.0) - (pvy[i] < 0.0));
+        const double dmz = -alpha * std::abs(mz) * ((pw[i] > 0.0) - (pw[i] < 0.0));
         fx += dfx;
         fy += dfy;
         mz += dmz;
-        if constexpr (E) e_damp -= (dfx * p_.vx[i] + dfy * p_.vy[i] + dmz * p_.omega[i]) * dt;
+        if constexpr (E) e_damp -= (dfx * pvx[i] + dfy * pvy[i] + dmz * pw[i]) * dt;
       }
-      p_.fx[i] = fx;
-      p_.fy[i] = fy;
-      p_.moment[i] = mz;
+      pfx[i] = fx;
+      pfy[i] = fy;
+      pmz[i] = mz;
       if constexpr (Integrate) {
         if (mobile) {
-          p_.vx[i] += h * (fx * im + gx);
-          p_.vy[i] += h * (fy * im + gy);
-          p_.omega[i] += h * mz * p_.inv_inertia[i];
+          pvx[i] += h * (fx * im + gx);
+          pvy[i] += h * (fy * im + gy);
+          pw[i] += h * mz * pii[i];
         }
       }
     }
