@@ -47,6 +47,7 @@ struct PrepareOptions {
   std::optional<core::Material> material;  ///< from the scenario; else table3_unbonded()
   std::vector<std::string> unsupported;    ///< material parts the kernel cannot model yet
   double bond_gap_m = 0.0;                 ///< > 0: install parallel bonds before settling
+  bool rough_base = false;                 ///< fixed disks under the base (SlopeOptions)
   std::string material_note = "paper Table 3 without the parallel bond (bonds are not modelled yet)";
 };
 
@@ -85,6 +86,7 @@ PrepareOptions from_scenario(const PrepareOptions& cli) {
   o.zone_breaks_deg = sl.zone_breaks_deg;
   o.grid_column_m = sl.grid_column_m;
   o.grid_row_m = sl.grid_row_m;
+  o.rough_base = sl.rough_base;
   const scenario::MaterialSpec& ms = sc.material(sl.material);
   o.dmin_m = ms.dmin_m;
   o.dmax_m = ms.dmax_m;
@@ -120,6 +122,7 @@ int run_prepare(const PrepareOptions& cli) {
   so.zone_breaks_deg = o.zone_breaks_deg;
   so.grid_column_m = o.grid_column_m;
   so.grid_row_m = o.grid_row_m;
+  so.rough_base = o.rough_base;
   const core::Material material = o.material ? *o.material : table3_unbonded();
   so.density = material.density;
   profiles::PackedSlope slope = profiles::build_slope(profile, so);
@@ -235,6 +238,8 @@ void add_prepare_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "packing seed")->capture_default_str();
   cmd->add_option("--threads", o->threads, "OpenMP threads (0 = all)")->check(CLI::Range(0, 1024));
   cmd->add_flag("!--no-settle", o->settle, "skip settling under gravity");
+  cmd->add_flag("--rough-base", o->rough_base,
+                "fixed disks under the base, for the soil to interlock and bond with");
   cmd->callback([o]() {
     if (o->scenario.empty() && o->profile.empty())
       throw CLI::ValidationError("prepare", "give a SCENARIO file or --profile CSV");

@@ -6,6 +6,32 @@
 
 namespace runout::profiles {
 
+namespace {
+// Fixed disks of radius r_min tangent to the base line from below, one every 2 r_min along
+// it, skipping any that would overlap the previous one (at concave kinks of the base).
+void add_rough_base(PackedSlope& s, const SlopeOptions& opt) {
+  const double r = opt.packing.r_min_m;
+  const Polyline& b = s.body.base;
+  double last_x = -std::numeric_limits<double>::infinity(), last_y = 0.0;
+  for (std::size_t k = 0; k + 1 < b.size(); ++k) {
+    const double ex = b.x[k + 1] - b.x[k], ez = b.z[k + 1] - b.z[k];
+    const double len = std::hypot(ex, ez);
+    const double nx = ez / len, nz = -ex / len;  // downward normal of a left-to-right segment
+    for (double t = r; t <= len - r + 1e-9; t += 2.0 * r) {
+      const double cx = b.x[k] + ex * t / len + nx * r, cy = b.z[k] + ez * t / len + nz * r;
+      if (std::hypot(cx - last_x, cy - last_y) < 2.0 * r * 0.99) continue;
+      const auto id = s.particles.add(cx, cy, r, opt.density, opt.particle_material);
+      s.particles.fix(id);
+      s.zone.push_back(0);
+      s.grid_column.push_back(static_cast<int>(std::floor((cx - opt.x_begin_m) / opt.grid_column_m)));
+      s.grid_row.push_back(-1);
+      last_x = cx;
+      last_y = cy;
+    }
+  }
+}
+}  // namespace
+
 PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
   PackedSlope s;
   const Polyline original{profile.x, profile.z};
@@ -44,6 +70,7 @@ PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
     s.grid_column[id] = static_cast<int>(std::floor((x - opt.x_begin_m) / opt.grid_column_m));
     s.grid_row[id] = static_cast<int>(std::floor((s.ground.at(x) - y) / opt.grid_row_m));
   }
+  if (opt.rough_base) add_rough_base(s, opt);
   return s;
 }
 

@@ -29,6 +29,10 @@ struct SlopeOptions {
   double grid_column_m = 10.0;  ///< tag grid: column width along x from x_begin [m]
   double grid_row_m = 0.5;      ///< tag grid: row height by depth below the ground [m]
   PackingOptions packing;
+  /// A rough base: a row of fixed disks of radius r_min just under the base line, over the
+  /// soil body, so that the soil can interlock and bond with its base instead of sliding on
+  /// a smooth frictional wall (bonds form only between disks). Tagged zone 0.
+  bool rough_base = false;
   double density = 1570.0;  ///< particle density [kg/m^3] (paper Table 3)
   std::uint16_t particle_material = 0;
   std::uint16_t wall_material = 0;
@@ -47,7 +51,7 @@ struct PackedSlope {
   core::Particles particles;  ///< disks in id order (id k at index k)
   core::Walls walls;
   // Tags, parallel to the particles by id.
-  std::vector<int> zone;         ///< inclination zone of the ground above the disk
+  std::vector<int> zone;         ///< inclination zone of the ground above the disk; 0 = fixed base disk
   std::vector<int> grid_column;  ///< floor((x - x_begin) / grid_column_m)
   std::vector<int> grid_row;     ///< floor(depth below ground / grid_row_m)
 };

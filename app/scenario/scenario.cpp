@@ -200,6 +200,7 @@ Slope read_slope(const SectionValues& sv, Checker& c, const std::vector<std::str
   s.grid_row_m = sv.number("grid_row_m");
   s.simplify_tolerance_m = sv.number("simplify_tolerance_m");
   s.end_wall_height_m = sv.number("end_wall_height_m");
+  s.rough_base = sv.boolean("rough_base");
 
   check_material_ref(c, sv, "material", s.material, mats);
   if (sv.ok("source_from_m") && sv.ok("source_to_m") && !(s.source_from_m < s.source_to_m))

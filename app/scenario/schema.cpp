@@ -152,6 +152,9 @@ std::vector<SectionSpec> build() {
      .min = ge(0), .description = "profile simplification tolerance (perpendicular)"},
     {.key = "slope.end_wall_height_m", .unit = "m", .kind = K::Number, .default_value = 5.0,
      .min = gt(0), .description = "height of the domain-end walls above the terrain ends"},
+    {.key = "slope.rough_base", .kind = K::Bool, .default_value = false,
+     .description = "a row of fixed disks under the soil body's base, so that the soil can "
+                    "interlock and bond with it instead of sliding on a smooth wall"},
   }});
 
   s.push_back({"trigger", SectionSpec::Table, false, "what starts the failure after settling", {

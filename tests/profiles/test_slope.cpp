@@ -107,3 +107,31 @@ TEST(Slope, DryUnbondedFortyDegreeSourceFails) {
   // Runs over the 1.6 m toe step and down the 30 deg zone 3: more than 10 m.
   EXPECT_GT(r.max_displacement_m, 10.0);
 }
+
+// The rough base: fixed disks of radius r_min tangent to the base line from below (centre
+// r_min under it, to 1e-9 m), tagged zone 0, none overlapping another.
+TEST(Slope, RoughBaseDisksAreFixedAndTangentToTheBase) {
+  const runout::profiles::Profile profile =
+      runout::profiles::read_profile_csv(std::string(RUNOUT_DATA_DIR) + "/malin_profile_inferred.csv");
+  runout::profiles::SlopeOptions opt;
+  opt.x_begin_m = 220.0;
+  opt.x_end_m = 320.0;
+  opt.use_profile_bedrock = false;
+  opt.soil_thickness_m = 1.6;
+  opt.rough_base = true;
+  const auto slope = runout::profiles::build_slope(profile, opt);
+  const auto& p = slope.particles;
+  std::size_t base = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (slope.zone[i] != 0) continue;
+    ++base;
+    EXPECT_EQ(p.inv_mass[i], 0.0);
+    EXPECT_DOUBLE_EQ(p.radius[i], opt.packing.r_min_m);
+    // Vertical distance below the base line on a 10 deg bench: r / cos(10 deg).
+    const double below = slope.body.base.at(p.x[i]) - p.y[i];
+    EXPECT_NEAR(below, opt.packing.r_min_m / std::cos(10.0 * 3.14159265358979 / 180.0), 0.02);
+  }
+  // One every 2 r_min over the 100 m body (about 100 m / 0.6 m).
+  EXPECT_GT(base, 150u);
+  EXPECT_LT(base, 175u);
+}
