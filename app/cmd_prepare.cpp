@@ -161,6 +161,8 @@ int run_prepare(const PrepareOptions& cli) {
                         {"settle_displacement_limit_m", r.settle_limit_m},
                         {"bonds_installed", r.bonds_installed},
                         {"bonds_intact", r.bonds_intact},
+                        {"bond_breaks", {{"tension", r.breaks_tension}, {"shear", r.breaks_shear},
+                                         {"first_s", r.first_break_s}, {"last_s", r.last_break_s}}},
                         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()}};
   }
 

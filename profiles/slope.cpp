@@ -119,12 +119,24 @@ SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
   const double g = std::hypot(st.gravity_x, st.gravity_y);
   rep.threshold_J = opt.kinetic_fraction * mass * g * slope.body.mean_thickness_m;
   rep.hold_limit_m = opt.hold_displacement_m > 0.0 ? opt.hold_displacement_m : 0.01 * rmin;
+  const std::uint64_t every_relax = std::max<std::uint64_t>(1, opt.check_every);
 
   if (opt.bond_gap_m > 0.0) {
     st.skin = std::max(st.skin > 0.0 ? st.skin : 0.2 * rmax, opt.bond_gap_m);
   }
   core::Simulation sim(slope.particles, slope.walls, materials, st);
-  if (opt.bond_gap_m > 0.0) rep.bonds_installed = sim.install_bonds(opt.bond_gap_m);
+  if (opt.bond_gap_m > 0.0) {
+    // Bond the packing at rest, as PFC does: first let the packing's small overlaps relax
+    // without gravity (local damping), so that the bonds start from a packing in
+    // equilibrium instead of being loaded at once by the overlaps pushing apart.
+    sim.set_gravity(0.0, 0.0);
+    for (std::uint64_t k = 0; k < opt.max_steps / 10; k += every_relax) {
+      sim.run(every_relax);
+      if (sim.energy().kinetic() < rep.threshold_J) break;
+    }
+    rep.bonds_installed = sim.install_bonds(opt.bond_gap_m);
+    sim.set_gravity(st.gravity_x, st.gravity_y);
+  }
   const std::uint64_t every = std::max<std::uint64_t>(1, opt.check_every);
   int quiet = 0;
   while (rep.steps < opt.max_steps) {
@@ -148,6 +160,11 @@ SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
   }
   rep.time_s = sim.time();
   rep.bonds_intact = sim.bonds().size();
+  for (const core::BondBreak& b : sim.bond_breaks()) {
+    (b.mode == 1 ? rep.breaks_tension : rep.breaks_shear) += 1;
+    if (rep.first_break_s < 0.0) rep.first_break_s = b.time_s;
+    rep.last_break_s = b.time_s;
+  }
   rep.settle_limit_m = opt.max_settle_displacement_m > 0.0 ? opt.max_settle_displacement_m : 4.0 * rmax;
   rep.stands = rep.converged && rep.hold_displacement_m < rep.hold_limit_m &&
                rep.max_displacement_m < rep.settle_limit_m;

@@ -105,6 +105,10 @@ struct SettleReport {
   double hold_limit_m = 0.0;         ///< the limit it was compared with [m]
   std::size_t bonds_installed = 0;
   std::size_t bonds_intact = 0;      ///< at the end
+  std::size_t breaks_tension = 0;    ///< bonds broken in tension while settling
+  std::size_t breaks_shear = 0;      ///< ... and in shear
+  double first_break_s = -1.0;       ///< when the first bond broke [s]; -1: none did
+  double last_break_s = -1.0;        ///< when the last one broke [s]
 };
 
 /// Settles the packed slope under gravity with local damping; writes the settled state
