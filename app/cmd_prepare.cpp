@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -48,6 +49,8 @@ struct PrepareOptions {
   std::vector<std::string> unsupported;    ///< material parts the kernel cannot model yet
   double bond_gap_m = 0.0;                 ///< > 0: install parallel bonds before settling
   bool rough_base = false;                 ///< fixed disks under the base (SlopeOptions)
+  double erodible_bed_m = 0.0;             ///< erodible bed depth beyond the source [m]
+  double erodible_to_m = 0.0;              ///< [m]
   std::string material_note = "paper Table 3 without the parallel bond (bonds are not modelled yet)";
 };
 
@@ -87,6 +90,17 @@ PrepareOptions from_scenario(const PrepareOptions& cli) {
   o.grid_column_m = sl.grid_column_m;
   o.grid_row_m = sl.grid_row_m;
   o.rough_base = sl.rough_base;
+  if (sl.erodible_bed_m > 0.0) {
+    if (sl.erodible_from_m != sl.source_to_m)
+      throw std::runtime_error(cli.scenario + ": slope.erodible_from_m = " +
+                               std::to_string(sl.erodible_from_m) +
+                               " m: the bed must start where the source ends (source_to_m = " +
+                               std::to_string(sl.source_to_m) + " m); a detached bed is not supported yet");
+    if (!sl.erodible_to_m)
+      throw std::runtime_error(cli.scenario + ": slope.erodible_to_m is needed for the bed");
+    o.erodible_bed_m = sl.erodible_bed_m;
+    o.erodible_to_m = *sl.erodible_to_m;
+  }
   const scenario::MaterialSpec& ms = sc.material(sl.material);
   o.dmin_m = ms.dmin_m;
   o.dmax_m = ms.dmax_m;
@@ -123,6 +137,8 @@ int run_prepare(const PrepareOptions& cli) {
   so.grid_column_m = o.grid_column_m;
   so.grid_row_m = o.grid_row_m;
   so.rough_base = o.rough_base;
+  so.erodible_bed_m = o.erodible_bed_m;
+  so.erodible_to_m = o.erodible_to_m;
   const core::Material material = o.material ? *o.material : table3_unbonded();
   so.density = material.density;
   profiles::PackedSlope slope = profiles::build_slope(profile, so);
@@ -133,6 +149,8 @@ int run_prepare(const PrepareOptions& cli) {
   nlohmann::json report = {
       {"profile", o.profile},
       {"profile_provenance", profile.comments},
+      {"erodible_bed", {{"from_m", o.to_m}, {"to_m", o.erodible_to_m}, {"depth_vertical_m", o.erodible_bed_m},
+                        {"particles", std::count(slope.layer.begin(), slope.layer.end(), 1)}}},
       {"soil_body", {{"from_m", o.from_m}, {"to_m", o.to_m}, {"area_m2", slope.body.area_m2},
                      {"soil_thickness_vertical_m", o.soil_thickness_m},
                      {"min_thickness_m", slope.body.min_thickness_m}}},

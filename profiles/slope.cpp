@@ -25,6 +25,7 @@ void add_rough_base(PackedSlope& s, const SlopeOptions& opt) {
       s.zone.push_back(0);
       s.grid_column.push_back(static_cast<int>(std::floor((cx - opt.x_begin_m) / opt.grid_column_m)));
       s.grid_row.push_back(-1);
+      s.layer.push_back(2);
       last_x = cx;
       last_y = cy;
     }
@@ -46,12 +47,34 @@ PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
     Simplified b = simplify(raw, opt.simplify_tolerance_m);
     base = std::move(b.line);
     s.base_deviation = b.deviation;
+  } else if (opt.erodible_bed_m > 0.0) {
+    // Source depth up to x_end, bed depth beyond: a vertical step in the base at x_end.
+    if (!(opt.erodible_to_m > opt.x_end_m))
+      throw ProfileError("erodible bed: erodible_to_m = " + std::to_string(opt.erodible_to_m) +
+                         " m must lie beyond the end of the source, " +
+                         std::to_string(opt.x_end_m) + " m");
+    const double step = 1e-3;  // [m] horizontal width of the step in the base
+    const double x_step = opt.x_end_m + step;
+    for (std::size_t k = 0; k < s.ground.size() && s.ground.x[k] < opt.x_end_m; ++k) {
+      base.x.push_back(s.ground.x[k]);
+      base.z.push_back(s.ground.z[k] - opt.soil_thickness_m);
+    }
+    base.x.push_back(opt.x_end_m);
+    base.z.push_back(s.ground.at(opt.x_end_m) - opt.soil_thickness_m);
+    base.x.push_back(x_step);
+    base.z.push_back(s.ground.at(x_step) - opt.erodible_bed_m);
+    for (std::size_t k = 0; k < s.ground.size(); ++k)
+      if (s.ground.x[k] > x_step) {
+        base.x.push_back(s.ground.x[k]);
+        base.z.push_back(s.ground.z[k] - opt.erodible_bed_m);
+      }
   } else {
     base = offset_down(s.ground, opt.soil_thickness_m);
   }
 
   // One particle diameter (the largest) must fit everywhere in the body.
-  s.body = build_body(s.ground, base, opt.x_begin_m, opt.x_end_m, 2.0 * opt.packing.r_max_m);
+  const double body_end = opt.erodible_bed_m > 0.0 ? opt.erodible_to_m : opt.x_end_m;
+  s.body = build_body(s.ground, base, opt.x_begin_m, body_end, 2.0 * opt.packing.r_max_m);
   s.wall_lines = make_wall_lines(s.ground, s.body, opt.end_wall_height_m);
   s.wall_ids = add_walls(s.walls, s.wall_lines, opt.wall_material);
   s.segment_zones = zones_by_inclination(s.ground, opt.zone_breaks_deg);
@@ -63,12 +86,14 @@ PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
   s.zone.resize(n);
   s.grid_column.resize(n);
   s.grid_row.resize(n);
+  s.layer.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double x = s.packing.x[i], y = s.packing.y[i];
     const auto id = s.particles.add(x, y, s.packing.r[i], opt.density, opt.particle_material);
     s.zone[id] = zone_at(s.ground, s.segment_zones, x);
     s.grid_column[id] = static_cast<int>(std::floor((x - opt.x_begin_m) / opt.grid_column_m));
     s.grid_row[id] = static_cast<int>(std::floor((s.ground.at(x) - y) / opt.grid_row_m));
+    s.layer[id] = x > opt.x_end_m ? 1 : 0;
   }
   if (opt.rough_base) add_rough_base(s, opt);
   return s;

@@ -33,6 +33,11 @@ struct SlopeOptions {
   /// soil body, so that the soil can interlock and bond with its base instead of sliding on
   /// a smooth frictional wall (bonds form only between disks). Tagged zone 0.
   bool rough_base = false;
+  /// An erodible bed: from x_end_m on to erodible_to_m, a layer of erodible_bed_m (vertical)
+  /// below the ground, packed and tagged layer 1 (the paper: the flow scours zone 2). Needs
+  /// the uniform-thickness base (no slip surface, no profile bedrock). 0 = none.
+  double erodible_bed_m = 0.0;
+  double erodible_to_m = 0.0;   ///< [m]
   double density = 1570.0;  ///< particle density [kg/m^3] (paper Table 3)
   std::uint16_t particle_material = 0;
   std::uint16_t wall_material = 0;
@@ -54,6 +59,7 @@ struct PackedSlope {
   std::vector<int> zone;         ///< inclination zone of the ground above the disk; 0 = fixed base disk
   std::vector<int> grid_column;  ///< floor((x - x_begin) / grid_column_m)
   std::vector<int> grid_row;     ///< floor(depth below ground / grid_row_m)
+  std::vector<int> layer;        ///< 0 = source body, 1 = erodible bed, 2 = fixed rough base
 };
 
 /// Simplifies, builds the body and walls, packs the body and tags the disks.

@@ -135,3 +135,35 @@ TEST(Slope, RoughBaseDisksAreFixedAndTangentToTheBase) {
   EXPECT_GT(base, 150u);
   EXPECT_LT(base, 175u);
 }
+
+// The erodible bed: beyond the end of the source the body continues to erodible_to_m with
+// the bed's own depth; its disks are tagged layer 1, the source's layer 0, and the base steps
+// from the source depth to the bed depth at the end of the source (to 1e-9 m).
+TEST(Slope, ErodibleBedContinuesTheBodyWithItsOwnDepth) {
+  const runout::profiles::Profile profile =
+      runout::profiles::read_profile_csv(std::string(RUNOUT_DATA_DIR) + "/malin_profile_inferred.csv");
+  runout::profiles::SlopeOptions opt;
+  opt.x_begin_m = 170.0;
+  opt.x_end_m = 210.0;
+  opt.use_profile_bedrock = false;
+  opt.soil_thickness_m = 2.4;
+  opt.erodible_bed_m = 1.2;
+  opt.erodible_to_m = 300.0;
+  const auto slope = runout::profiles::build_slope(profile, opt);
+  EXPECT_DOUBLE_EQ(slope.body.x_end_m, 300.0);
+  EXPECT_NEAR(slope.ground.at(200.0) - slope.body.base.at(200.0), 2.4, 1e-9);
+  EXPECT_NEAR(slope.ground.at(250.0) - slope.body.base.at(250.0), 1.2, 1e-9);
+  std::size_t source = 0, bed = 0;
+  for (std::size_t i = 0; i < slope.particles.size(); ++i) {
+    EXPECT_EQ(slope.layer[i], slope.particles.x[i] > 210.0 ? 1 : 0);
+    (slope.layer[i] == 1 ? bed : source) += 1;
+  }
+  EXPECT_GT(source, 50u);
+  EXPECT_GT(bed, 50u);
+  // Beyond the source, no disk lies deeper than the bed.
+  for (std::size_t i = 0; i < slope.particles.size(); ++i) {
+    if (slope.particles.x[i] <= 211.0) continue;
+    EXPECT_GE(slope.particles.y[i] - slope.particles.radius[i] + 1e-9,
+              slope.ground.at(slope.particles.x[i]) - 1.2 - 0.05);
+  }
+}
