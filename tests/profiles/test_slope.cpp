@@ -164,6 +164,6 @@ TEST(Slope, ErodibleBedContinuesTheBodyWithItsOwnDepth) {
   for (std::size_t i = 0; i < slope.particles.size(); ++i) {
     if (slope.particles.x[i] <= 211.0) continue;
     EXPECT_GE(slope.particles.y[i] - slope.particles.radius[i] + 1e-9,
-              slope.ground.at(slope.particles.x[i]) - 1.2 - 0.05);
+              slope.ground.at(slope.particles.x[i]) - 1.2 - 1e-6);
   }
 }
