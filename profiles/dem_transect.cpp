@@ -188,6 +188,8 @@ std::vector<Transect> sample_transects(const std::string& raster_path,
       throw ProfileError(who + " is a " + g->getGeometryName() + "; need a LINESTRING");
     const OGRLineString* ls = g->toLineString();
     if (ls->getNumPoints() < 2) throw ProfileError(who + " has fewer than 2 vertices");
+    if (!ls->IsSimple())
+      throw ProfileError(who + " crosses itself; a transect must be a simple line (split or redraw it)");
 
     // Vertices in the DEM's CRS.
     std::vector<double> vx(ls->getNumPoints()), vy(ls->getNumPoints());

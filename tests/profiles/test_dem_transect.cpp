@@ -237,3 +237,13 @@ TEST_F(DemTransect, GeographicDemIsWalkedInTheUtmZoneOfTheLine) {
     EXPECT_NEAR(t.z_m[k], plane(lon, lat), 1e-3) << "station " << t.station_m[k];
   }
 }
+
+TEST_F(DemTransect, SelfCrossingLineIsAnError) {
+  const double x0 = kStraight.front().first, y0 = kStraight.front().second;
+  const std::vector<std::pair<double, double>> loop = {
+      {x0, y0}, {x0 + 100.0, y0 + 100.0}, {x0 + 100.0, y0}, {x0, y0 + 100.0}};
+  const std::string m =
+      error_of(write_dem("dem.tif", true), write_lines("l.gpkg", 32643, {{"bowtie", loop}}));
+  EXPECT_NE(m.find("'bowtie'"), std::string::npos) << m;
+  EXPECT_NE(m.find("crosses itself"), std::string::npos) << m;
+}
