@@ -49,6 +49,8 @@ struct PrepareOptions {
   std::vector<std::string> unsupported;    ///< material parts the kernel cannot model yet
   double bond_gap_m = 0.0;                 ///< > 0: install parallel bonds before settling
   bool rough_base = false;                 ///< fixed disks under the base (SlopeOptions)
+  double simplify_tolerance_m = 0.0;       ///< 0 = a tenth of the smallest radius
+  double end_wall_height_m = 5.0;          ///< [m]
   double erodible_bed_m = 0.0;             ///< erodible bed depth beyond the source [m]
   double erodible_to_m = 0.0;              ///< [m]
   std::string material_note = "paper Table 3 without the parallel bond (bonds are not modelled yet)";
@@ -90,6 +92,8 @@ PrepareOptions from_scenario(const PrepareOptions& cli) {
   o.grid_column_m = sl.grid_column_m;
   o.grid_row_m = sl.grid_row_m;
   o.rough_base = sl.rough_base;
+  o.simplify_tolerance_m = sl.simplify_tolerance_m;
+  o.end_wall_height_m = sl.end_wall_height_m;
   if (sl.erodible_bed_m > 0.0) {
     if (sl.erodible_from_m != sl.source_to_m)
       throw std::runtime_error(cli.scenario + ": slope.erodible_from_m = " +
@@ -137,6 +141,8 @@ int run_prepare(const PrepareOptions& cli) {
   so.grid_column_m = o.grid_column_m;
   so.grid_row_m = o.grid_row_m;
   so.rough_base = o.rough_base;
+  so.simplify_tolerance_m = o.simplify_tolerance_m;
+  so.end_wall_height_m = o.end_wall_height_m;
   so.erodible_bed_m = o.erodible_bed_m;
   so.erodible_to_m = o.erodible_to_m;
   const core::Material material = o.material ? *o.material : table3_unbonded();

@@ -36,7 +36,9 @@ void add_rough_base(PackedSlope& s, const SlopeOptions& opt) {
 PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
   PackedSlope s;
   const Polyline original{profile.x, profile.z};
-  Simplified g = simplify(original, opt.simplify_tolerance_m);
+  const double tol = opt.simplify_tolerance_m > 0.0 ? opt.simplify_tolerance_m
+                                                    : 0.1 * opt.packing.r_min_m;
+  Simplified g = simplify(original, tol);
   s.ground = std::move(g.line);
   s.ground_deviation = g.deviation;
 
@@ -44,7 +46,7 @@ PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
   if (opt.slip_surface || (opt.use_profile_bedrock && profile.bedrock)) {
     const Polyline raw =
         opt.slip_surface ? *opt.slip_surface : Polyline{profile.x, *profile.bedrock};
-    Simplified b = simplify(raw, opt.simplify_tolerance_m);
+    Simplified b = simplify(raw, tol);
     base = std::move(b.line);
     s.base_deviation = b.deviation;
   } else if (opt.erodible_bed_m > 0.0) {

@@ -23,7 +23,9 @@ struct SlopeOptions {
   std::optional<Polyline> slip_surface;
   bool use_profile_bedrock = true;
   double soil_thickness_m = 1.6;       ///< vertical [m]; GSI: 1.5-1.6 m failed at Malin
-  double simplify_tolerance_m = 0.05;  ///< perpendicular, applied to ground and base [m]
+  /// Perpendicular simplification tolerance for ground and base [m]; <= 0: a tenth of the
+  /// smallest particle radius (terrain detail below that cannot be resolved by the disks).
+  double simplify_tolerance_m = 0.0;
   double end_wall_height_m = 5.0;      ///< domain-end walls above the terrain ends [m]
   std::vector<double> zone_breaks_deg{15.0, 25.0, 35.0};  ///< see zones_by_inclination()
   double grid_column_m = 10.0;  ///< tag grid: column width along x from x_begin [m]

@@ -148,8 +148,9 @@ std::vector<SectionSpec> build() {
      .min = gt(0), .description = "tag grid column width along x (deformation markers)"},
     {.key = "slope.grid_row_m", .unit = "m", .kind = K::Number, .default_value = 0.5,
      .min = gt(0), .description = "tag grid row height by depth below the ground"},
-    {.key = "slope.simplify_tolerance_m", .unit = "m", .kind = K::Number, .default_value = 0.05,
-     .min = ge(0), .description = "profile simplification tolerance (perpendicular)"},
+    {.key = "slope.simplify_tolerance_m", .unit = "m", .kind = K::Number, .default_value = 0.0,
+     .min = ge(0), .description = "profile simplification tolerance (perpendicular); 0 = a "
+                                   "tenth of the smallest particle radius"},
     {.key = "slope.end_wall_height_m", .unit = "m", .kind = K::Number, .default_value = 5.0,
      .min = gt(0), .description = "height of the domain-end walls above the terrain ends"},
     {.key = "slope.rough_base", .kind = K::Bool, .default_value = false,
