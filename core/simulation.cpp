@@ -247,27 +247,27 @@ void Simulation::wall_force(int k, double& fx, double& fy) const {
 // ---------------------------------------------------------------------------------------
 // Time loop
 
-void Simulation::step() {
+// Calls f.template operator()<Law, Rolling, Energy>() for the parts this scene enables: the
+// one place where the compiled combinations are listed.
+template <class F>
+void Simulation::dispatch(F&& f) {
   const bool e = s_.track_energy;
   if (s_.law == ContactLaw::Linear) {
-    if (rolling_) e ? step_impl<ContactLaw::Linear, true, true>() : step_impl<ContactLaw::Linear, true, false>();
-    else e ? step_impl<ContactLaw::Linear, false, true>() : step_impl<ContactLaw::Linear, false, false>();
+    if (rolling_) e ? f.template operator()<ContactLaw::Linear, true, true>() : f.template operator()<ContactLaw::Linear, true, false>();
+    else e ? f.template operator()<ContactLaw::Linear, false, true>() : f.template operator()<ContactLaw::Linear, false, false>();
   } else {
-    if (rolling_) e ? step_impl<ContactLaw::Hooke, true, true>() : step_impl<ContactLaw::Hooke, true, false>();
-    else e ? step_impl<ContactLaw::Hooke, false, true>() : step_impl<ContactLaw::Hooke, false, false>();
+    if (rolling_) e ? f.template operator()<ContactLaw::Hooke, true, true>() : f.template operator()<ContactLaw::Hooke, true, false>();
+    else e ? f.template operator()<ContactLaw::Hooke, false, true>() : f.template operator()<ContactLaw::Hooke, false, false>();
   }
+}
+
+void Simulation::step() {
+  dispatch([this]<ContactLaw L, bool R, bool E>() { step_impl<L, R, E>(); });
 }
 
 void Simulation::prepare() {
   if (forces_ready_) return;
-  const bool e = s_.track_energy;
-  if (s_.law == ContactLaw::Linear) {
-    if (rolling_) e ? evaluate_forces<ContactLaw::Linear, true, true>() : evaluate_forces<ContactLaw::Linear, true, false>();
-    else e ? evaluate_forces<ContactLaw::Linear, false, true>() : evaluate_forces<ContactLaw::Linear, false, false>();
-  } else {
-    if (rolling_) e ? evaluate_forces<ContactLaw::Hooke, true, true>() : evaluate_forces<ContactLaw::Hooke, true, false>();
-    else e ? evaluate_forces<ContactLaw::Hooke, false, true>() : evaluate_forces<ContactLaw::Hooke, false, false>();
-  }
+  dispatch([this]<ContactLaw L, bool R, bool E>() { evaluate_forces<L, R, E>(); });
 }
 
 void Simulation::run(std::uint64_t n) {
@@ -673,6 +673,12 @@ void Simulation::particle_pass() {
 // ---------------------------------------------------------------------------------------
 // Parallel bonds
 
+bond::Params Simulation::bond_params(std::uint32_t i, std::uint32_t j) const {
+  const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
+  const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);  // PFC: kn_bar = E_bar / L
+  return {kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+}
+
 std::size_t Simulation::install_bonds(double gap_m) {
   if (!(gap_m >= 0.0) || !std::isfinite(gap_m))
     throw InputError("bond gap = " + num(gap_m) + " m is invalid; need >= 0");
@@ -734,9 +740,7 @@ void Simulation::bond_pass() {
     const double vn = dvx * nx + dvy * ny;
     const double vt = -dvx * ny + dvy * nx - (p_.omega[j] * aj + p_.omega[i] * ai);
     const double wrel = p_.omega[i] - p_.omega[j];
-    const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
-    const double kn = pp.pb_emod / (ri + rj);
-    const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+    const bond::Params bp = bond_params(i, j);
     const bond::Geometry g = bond::geometry(ri, rj);
     bond::State st{bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]};
     const bond::Failure f = bond::update(bp, g, st, vn, vt, wrel, dt);
@@ -759,11 +763,8 @@ void Simulation::remove_failed_bonds() {
   for (std::size_t k = 0; k < nb; ++k) {
     if (bonds_.failed[k]) {
       const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
-      const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
-      const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);
-      const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
       dissipated_.released_bond_breakage += bond::strain_energy(
-          bp, bond::geometry(p_.radius[i], p_.radius[j]), {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
+          bond_params(i, j), bond::geometry(p_.radius[i], p_.radius[j]), {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
       BondBreak b;
       b.time_s = time_;
       b.x = 0.5 * (p_.x[i] + p_.x[j]);
@@ -809,11 +810,8 @@ Energy Simulation::energy() const {
   const std::size_t nm = mat_.size();
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
-    const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
     const bond::Geometry g = bond::geometry(p_.radius[i], p_.radius[j]);
-    const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);
-    const bond::Params bp{kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
-    e.strain += bond::strain_energy(bp, g, {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
+    e.strain += bond::strain_energy(bond_params(i, j), g, {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t q = pairs_.row_start[i]; q < pairs_.row_start[i + 1]; ++q) {

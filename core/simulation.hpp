@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/contact_bond.hpp"
 #include "core/contact_store.hpp"
 #include "core/energy.hpp"
 #include "core/material.hpp"
@@ -97,6 +98,8 @@ class Simulation {
   void invalidate() { needs_rebuild_ = true; forces_ready_ = false; }
 
  private:
+  template <class F>
+  void dispatch(F&& f);
   template <ContactLaw L, bool Rolling, bool E>
   void step_impl();
   template <ContactLaw L, bool Rolling, bool E>
@@ -107,6 +110,7 @@ class Simulation {
   void particle_pass();
   void drift();
   void bond_pass();
+  [[nodiscard]] bond::Params bond_params(std::uint32_t i, std::uint32_t j) const;
   void remove_failed_bonds();
   void build_bond_index();
   void rebuild();
