@@ -3,6 +3,8 @@
 // surface within 1 mm, the GeoPackage of the lines, and errors that name the file.
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/synthetic_raster.hpp"
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
@@ -203,22 +205,9 @@ TEST_F(TransectCommand, GeographicDemIsWalkedInUtmAndTheFilesSaySo) {
   // 0.0001 deg pixels around Malin (73.68 E, 19.16 N: UTM 43N), a plane in lon/lat.
   const double lon0 = 73.67, lat0 = 19.17, d = 1e-4;
   const std::string dem = path("geo.tif").string();
-  {
-    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
-    GDALDatasetUniquePtr ds(drv->Create(dem.c_str(), 120, 120, 1, GDT_Float64, nullptr));
-    double gt[6] = {lon0, d, 0.0, lat0, 0.0, -d};
-    ds->SetGeoTransform(gt);
-    OGRSpatialReference srs;
-    srs.importFromEPSG(4326);
-    ds->SetSpatialRef(&srs);
-    std::vector<double> z(120 * 120);
-    for (int j = 0; j < 120; ++j)
-      for (int i = 0; i < 120; ++i)
-        z[j * 120 + i] = 800.0 + 1000.0 * (i + 0.5) * d + 500.0 * (j + 0.5) * d;
-    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 120, 120, z.data(), 120, 120,
-                                             GDT_Float64, 0, 0),
-              CE_None);
-  }
+  ASSERT_TRUE(runout::test::write_synthetic_geotiff(
+      dem, 4326, lon0, lat0, d, 120, 120,
+      [&](double lon, double lat) { return 800.0 + 1000.0 * (lon - lon0) + 500.0 * (lat0 - lat); }));
   // A line without CRS: taken to be in the DEM's (lon, lat).
   const std::string lines = path("geo_lines.geojson").string();
   {

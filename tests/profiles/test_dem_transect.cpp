@@ -2,6 +2,8 @@
 // surface, lines in a GeoPackage; sampling reproduces the surface, and bad inputs fail.
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/synthetic_raster.hpp"
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 #include <unistd.h>
@@ -195,23 +197,8 @@ TEST_F(DemTransect, GeographicDemIsWalkedInTheUtmZoneOfTheLine) {
   auto plane = [&](double lon, double lat) {
     return 800.0 + 1000.0 * (lon - lon0) + 500.0 * (lat - lat0);
   };
-  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
   const std::string dem = path("geo.tif");
-  {
-    GDALDatasetUniquePtr ds(drv->Create(dem.c_str(), 200, 200, 1, GDT_Float64, nullptr));
-    double gt[6] = {lon0, d, 0.0, lat0, 0.0, -d};
-    ds->SetGeoTransform(gt);
-    OGRSpatialReference srs;
-    srs.importFromEPSG(4326);
-    ds->SetSpatialRef(&srs);
-    std::vector<double> z(200 * 200);
-    for (int j = 0; j < 200; ++j)
-      for (int i = 0; i < 200; ++i)
-        z[j * 200 + i] = plane(lon0 + (i + 0.5) * d, lat0 - (j + 0.5) * d);
-    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 200, 200, z.data(), 200, 200,
-                                             GDT_Float64, 0, 0),
-              CE_None);
-  }
+  ASSERT_TRUE(runout::test::write_synthetic_geotiff(dem, 4326, lon0, lat0, d, 200, 200, plane));
   // A line in UTM 43N inside the raster (about 2 km square).
   OGRSpatialReference geo, utm;
   geo.importFromEPSG(4326);
