@@ -42,6 +42,7 @@ struct PrepareOptions {
   int threads = 0;
   bool settle = true;
   double settle_local_damping = 0.7;
+  profiles::SettleOptions settle_opt;      ///< holding material, hold time and damping
   std::vector<double> zone_breaks_deg{15.0, 25.0, 35.0};
   double grid_column_m = 10.0;
   double grid_row_m = 0.5;
@@ -111,6 +112,11 @@ PrepareOptions from_scenario(const PrepareOptions& cli) {
   o.porosity = ms.porosity;
   o.seed = sc.run.seed;
   o.settle_local_damping = sc.run.settle_local_damping;
+  o.settle_opt.holding_fric = sc.run.settle_fric;
+  o.settle_opt.holding_rr_fric = sc.run.settle_rr_fric;
+  o.settle_opt.hold_time_s = sc.run.dry_hold_s;
+  o.settle_opt.settings.local_damping = sc.run.local_damping;
+  o.settle_opt.settings.gravity_y = -sc.run.gravity_m_s2;
   if (cli.threads == 0) o.threads = sc.run.threads;
   const scenario::KernelMaterial km = scenario::to_kernel(ms);
   if (km.law != core::ContactLaw::Linear)
@@ -171,22 +177,22 @@ int run_prepare(const PrepareOptions& cli) {
       {"material_parts_not_modelled", o.unsupported},
   };
   if (o.settle) {
-    profiles::SettleOptions st;
+    profiles::SettleOptions st = o.settle_opt;
     st.local_damping = o.settle_local_damping;
     st.bond_gap_m = o.bond_gap_m;
     const auto t1 = std::chrono::steady_clock::now();
-    const profiles::SettleReport r = profiles::settle(slope, mats, st);
+    const profiles::SettleReport r = profiles::settle(slope, mats, st).report;
     report["settle"] = {{"converged", r.converged}, {"stands_dry", r.stands}, {"steps", r.steps},
                         {"simulated_s", r.time_s}, {"kinetic_J", r.kinetic_J},
                         {"threshold_J", r.threshold_J},
                         {"max_displacement_m", r.max_displacement_m},
                         {"hold_displacement_m", r.hold_displacement_m},
                         {"hold_limit_m", r.hold_limit_m},
-                        {"settle_displacement_limit_m", r.settle_limit_m},
+                        {"holding_material", {{"fric_at_least", st.holding_fric},
+                                              {"rr_fric_at_least", st.holding_rr_fric}}},
                         {"bonds_installed", r.bonds_installed},
                         {"bonds_intact", r.bonds_intact},
-                        {"bond_breaks", {{"tension", r.breaks_tension}, {"shear", r.breaks_shear},
-                                         {"first_s", r.first_break_s}, {"last_s", r.last_break_s}}},
+                        {"hold_bond_breaks", {{"tension", r.breaks_tension}, {"shear", r.breaks_shear}}},
                         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()}};
   }
 

@@ -775,6 +775,50 @@ void Simulation::bond_pass() {
   }
 }
 
+void Simulation::set_friction(MaterialTable materials) {
+  if (materials.size() != mat_.size())
+    throw InputError("set_friction: " + std::to_string(materials.size()) + " materials given, the scene has " +
+                     std::to_string(mat_.size()));
+  for (std::size_t m = 0; m < mat_.size(); ++m) {
+    validate(materials[m], s_.law);
+    Material a = mat_[m], b = materials[m];
+    a.fric = b.fric = 0.0;
+    a.rr_fric = b.rr_fric = 0.0;
+    a.name = b.name;
+    const bool same = a.density == b.density && a.emod == b.emod && a.kratio == b.kratio &&
+                      a.dp_nratio == b.dp_nratio && a.dp_sratio == b.dp_sratio && a.kn == b.kn &&
+                      a.kt == b.kt && a.gamma_n == b.gamma_n && a.gamma_t == b.gamma_t &&
+                      a.kroll == b.kroll && a.pb_emod == b.pb_emod && a.pb_kratio == b.pb_kratio &&
+                      a.pb_ten == b.pb_ten && a.pb_coh == b.pb_coh && a.pb_fa_deg == b.pb_fa_deg &&
+                      a.arr_f0 == b.arr_f0 && a.arr_d0 == b.arr_d0;
+    if (!same)
+      throw InputError("set_friction: material " + std::to_string(m) + " ('" + materials[m].name +
+                       "') differs in more than fric and rr_fric");
+  }
+  const double dt_crit = stable_time_step(p_, w_, materials, s_.law);
+  if (dt_ > dt_crit)
+    throw InputError("set_friction: the time step " + num(dt_) + " s is above the new stable limit " +
+                     num(dt_crit) + " s (rolling resistance switched on); build the scene with it");
+  const bool rolling = materials.any_rolling();
+  if (rolling_ && !rolling) {
+    // The rolling springs let go: their stored energy is dissipated (as energy() counts it).
+    const Energy before = energy();
+    const bool was = rolling_;
+    rolling_ = false;
+    const Energy after = energy();
+    rolling_ = was;
+    dissipated_.dissipated_rolling += before.strain - after.strain;
+    std::fill(pairs_.hist_r.begin(), pairs_.hist_r.end(), 0.0);
+    std::fill(wc_.hist_r.begin(), wc_.hist_r.end(), 0.0);
+  } else if (!rolling_ && rolling) {
+    pairs_.hist_r.assign(pairs_.hist_t.size(), 0.0);
+    wc_.hist_r.assign(wc_.hist_t.size(), 0.0);
+  }
+  rolling_ = rolling;
+  dt_crit_ = dt_crit;
+  mat_ = std::move(materials);
+}
+
 void Simulation::scale_bond_strength(double factor) {
   if (!(std::isfinite(factor) && factor >= 0.0))
     throw InputError("bond strength factor = " + num(factor) + " is invalid; need a finite value >= 0");

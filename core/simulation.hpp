@@ -83,6 +83,14 @@ class Simulation {
   void set_wall_velocity(int k, double vx, double vy);
   /// Changes the local damping coefficient (e.g. off after settling).
   void set_local_damping(double alpha) { s_.local_damping = alpha; }
+  /// Replaces the materials by a table that differs only in friction and rolling friction
+  /// (fric, rr_fric: stiffness, damping, density, bond and attraction parameters must be
+  /// equal, since they fix masses, the time step and stored energies). Contact history is
+  /// kept: a shear force above the new mu Fn slips at the next step, a rolling moment above
+  /// the new limit likewise; with rolling resistance switched off the stored rolling moments
+  /// are released (their spring energy counted as dissipated by rolling). E.g. a slope that
+  /// settled as a holding material continues as the true one. Throws InputError.
+  void set_friction(MaterialTable materials);
   /// Sets the gravity vector [m/s^2].
   void set_gravity(double gx, double gy);
   /// Net force exerted by the particles on wall polyline k at the last evaluation [N].

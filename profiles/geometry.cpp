@@ -201,13 +201,14 @@ WallLines make_wall_lines(const Polyline& ground, const SoilBody& body, double e
   return w;
 }
 
-WallIds add_walls(core::Walls& walls, const WallLines& lines, std::uint16_t material) {
+WallIds add_walls(core::Walls& walls, const WallLines& lines, std::uint16_t material,
+                  bool right_end) {
   // The terrain has a vertical step at each body end; core::Walls takes any polyline
   // without zero-length segments, so x need not increase there.
   WallIds ids;
   ids.terrain = walls.add_polyline(lines.terrain.x, lines.terrain.z, material);
   ids.left_end = walls.add_polyline(lines.left_end.x, lines.left_end.z, material);
-  ids.right_end = walls.add_polyline(lines.right_end.x, lines.right_end.z, material);
+  if (right_end) ids.right_end = walls.add_polyline(lines.right_end.x, lines.right_end.z, material);
   return ids;
 }
 

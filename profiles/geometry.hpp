@@ -82,7 +82,10 @@ WallLines make_wall_lines(const Polyline& ground, const SoilBody& body, double e
 struct WallIds {
   int terrain = -1, left_end = -1, right_end = -1;
 };
-WallIds add_walls(core::Walls& walls, const WallLines& lines, std::uint16_t material);
+/// Adds the terrain and the end walls; without right_end the downstream end is open
+/// (WallIds::right_end stays -1).
+WallIds add_walls(core::Walls& walls, const WallLines& lines, std::uint16_t material,
+                  bool right_end = true);
 
 /// Inclination of each segment [deg], 0 = horizontal, always >= 0.
 std::vector<double> inclinations_deg(const Polyline& p);

@@ -78,7 +78,7 @@ PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt) {
   const double body_end = opt.erodible_bed_m > 0.0 ? opt.erodible_to_m : opt.x_end_m;
   s.body = build_body(s.ground, base, opt.x_begin_m, body_end, 2.0 * opt.packing.r_max_m);
   s.wall_lines = make_wall_lines(s.ground, s.body, opt.end_wall_height_m);
-  s.wall_ids = add_walls(s.walls, s.wall_lines, opt.wall_material);
+  s.wall_ids = add_walls(s.walls, s.wall_lines, opt.wall_material, !opt.open_end);
   s.segment_zones = zones_by_inclination(s.ground, opt.zone_breaks_deg);
   s.markers = place_markers(profile.markers, s.ground);
 
@@ -132,91 +132,106 @@ double max_distance(const std::vector<double>& xa, const std::vector<double>& ya
 
 core::Settings settle_settings(const SettleOptions& opt, double r_max) {
   core::Settings st = opt.settings;
-  st.local_damping = opt.local_damping;
   if (opt.bond_gap_m > 0.0) st.skin = std::max(st.skin > 0.0 ? st.skin : 0.2 * r_max, opt.bond_gap_m);
   return st;
 }
 
-SettleReport settle_simulation(core::Simulation& sim, const PackedSlope& slope,
-                               const SettleOptions& opt) {
+SettledSlope settle(PackedSlope& slope, const core::MaterialTable& materials,
+                    const SettleOptions& opt) {
   SettleReport rep;
-  const core::Settings& st = sim.settings();
-  sim.set_local_damping(opt.local_damping);
-  std::vector<double> x0, y0, x1, y1, x2, y2;
-  positions_by_id(sim.particles(), x0, y0);
-  double mass = 0.0, rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
-  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-    mass += sim.particles().mass[i];
-    rmin = std::min(rmin, sim.particles().radius[i]);
-    rmax = std::max(rmax, sim.particles().radius[i]);
+  double rmax = 0.0, rmin = std::numeric_limits<double>::infinity();
+  for (double r : slope.particles.radius) {
+    rmax = std::max(rmax, r);
+    rmin = std::min(rmin, r);
   }
+  core::Settings st = settle_settings(opt, rmax);
+  const double run_damping = st.local_damping;
+  st.local_damping = opt.local_damping;
+  core::MaterialTable holding;
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    core::Material m = materials[k];
+    m.fric = std::max(m.fric, opt.holding_fric);
+    m.rr_fric = std::max(m.rr_fric, opt.holding_rr_fric);
+    holding.add(m);
+  }
+  std::vector<double> x0, y0, x1, y1, x2, y2;
+  positions_by_id(slope.particles, x0, y0);
+  SettledSlope out{core::Simulation(slope.particles, slope.walls, holding, st), {}};
+  core::Simulation& sim = out.sim;
+
+  // 1. Settle as the holding material, with local damping; 2. again as the true material.
+  double mass = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().inv_mass[i] > 0.0) mass += sim.particles().mass[i];
   const double g = std::hypot(st.gravity_x, st.gravity_y);
   rep.threshold_J = opt.kinetic_fraction * mass * g * slope.body.mean_thickness_m;
-  rep.hold_limit_m = opt.hold_displacement_m > 0.0 ? opt.hold_displacement_m : 0.01 * rmin;
-  const std::uint64_t every_relax = std::max<std::uint64_t>(1, opt.check_every);
-
-  if (opt.bond_gap_m > 0.0) {
-    // Bond the packing at rest, as PFC does: first let the packing's small overlaps relax
-    // without gravity (local damping), so that the bonds start from a packing in
-    // equilibrium instead of being loaded at once by the overlaps pushing apart.
-    const double gx = st.gravity_x, gy = st.gravity_y;
-    sim.set_gravity(0.0, 0.0);
-    for (std::uint64_t k = 0; k < opt.max_steps / 10; k += every_relax) {
-      sim.run(every_relax);
-      if (sim.energy().kinetic() < rep.threshold_J) break;
-    }
-    rep.bonds_installed = sim.install_bonds(opt.bond_gap_m);
-    if (opt.after_bonding) opt.after_bonding(sim);
-    sim.set_gravity(gx, gy);
-  }
   const std::uint64_t every = std::max<std::uint64_t>(1, opt.check_every);
-  int quiet = 0;
-  while (rep.steps < opt.max_steps) {
-    sim.run(every);
-    rep.steps += every;
-    rep.kinetic_J = sim.energy().kinetic();
-    quiet = rep.kinetic_J < rep.threshold_J ? quiet + 1 : 0;
-    if (quiet >= std::max(1, opt.quiet_checks)) {
-      rep.converged = true;
-      break;
+  // Runs until the kinetic energy stays below the threshold (true), or max_steps, or (when
+  // from_x is given) until a disk has moved farther than `limit` from there (false: failing).
+  auto settle_until_quiet = [&](std::uint64_t& steps, const std::vector<double>* from_x,
+                                const std::vector<double>* from_y, double limit) {
+    int quiet = 0;
+    steps = 0;
+    std::vector<double> xn, yn;
+    while (steps < opt.max_steps) {
+      sim.run(every);
+      steps += every;
+      rep.kinetic_J = sim.energy().kinetic();
+      quiet = rep.kinetic_J < rep.threshold_J ? quiet + 1 : 0;
+      if (quiet >= std::max(1, opt.quiet_checks)) return true;
+      if (from_x) {
+        positions_by_id(sim.particles(), xn, yn);
+        std::uint32_t who = 0;
+        if (max_distance(*from_x, *from_y, xn, yn, who) > limit) return false;
+      }
     }
-  }
+    return false;
+  };
+  rep.held_converged = rep.converged = settle_until_quiet(rep.steps, nullptr, nullptr, 0.0);
   positions_by_id(sim.particles(), x1, y1);
   rep.max_displacement_m = max_distance(x0, y0, x1, y1, rep.max_displacement_id);
-  if (opt.before_hold) opt.before_hold(sim);
+  // The true materials take over, contact forces kept (a shear force above the true mu Fn
+  // slips); the bonds are installed on the settled packing, stress-free; the packing then
+  // finds its equilibrium as the true material.
+  sim.set_friction(materials);
+  if (opt.bond_gap_m > 0.0) rep.bonds_installed = sim.install_bonds(opt.bond_gap_m);
+  rep.true_limit_m = opt.true_displacement_m > 0.0 ? opt.true_displacement_m : 2.0 * slope.body.mean_thickness_m;
   if (rep.converged) {
+    rep.converged = settle_until_quiet(rep.true_steps, &x1, &y1, rep.true_limit_m);
+    positions_by_id(sim.particles(), x2, y2);
+    std::uint32_t who = 0;
+    rep.true_displacement_m = max_distance(x1, y1, x2, y2, who);
+    x1 = x2;
+    y1 = y2;
+  }
+  rep.time_s = sim.time();
+  // The settled state back to the slope, in id order, so that the tags stay parallel.
+  {
+    core::Particles p = sim.particles();
+    std::vector<std::uint32_t> order(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) order[p.id[k]] = static_cast<std::uint32_t>(k);
+    p.reorder(order);
+    slope.particles = std::move(p);
+  }
+
+  sim.set_local_damping(opt.hold_local_damping);
+
+  // 3. The hold: does it stand with its own strength?
+  rep.hold_limit_m = opt.hold_displacement_m > 0.0 ? opt.hold_displacement_m : 0.01 * rmin;
+  if (rep.converged && opt.hold_time_s > 0.0) {
     sim.run(static_cast<std::uint64_t>(std::ceil(opt.hold_time_s / sim.dt())));
     positions_by_id(sim.particles(), x2, y2);
     std::uint32_t who = 0;
     rep.hold_displacement_m = max_distance(x1, y1, x2, y2, who);
-    rep.kinetic_J = sim.energy().kinetic();
+    rep.hold_kinetic_J = sim.energy().kinetic();
   }
-  rep.time_s = sim.time();
+  sim.set_local_damping(run_damping);
   rep.bonds_intact = sim.bonds().size();
-  for (const core::BondBreak& b : sim.bond_breaks()) {
-    (b.mode == 1 ? rep.breaks_tension : rep.breaks_shear) += 1;
-    if (rep.first_break_s < 0.0) rep.first_break_s = b.time_s;
-    rep.last_break_s = b.time_s;
-  }
-  rep.settle_limit_m = opt.max_settle_displacement_m > 0.0 ? opt.max_settle_displacement_m : 4.0 * rmax;
-  rep.stands = rep.converged && rep.hold_displacement_m < rep.hold_limit_m &&
-               rep.max_displacement_m < rep.settle_limit_m;
-  return rep;
-}
-
-SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
-                    const SettleOptions& opt) {
-  double rmax = 0.0;
-  for (double r : slope.particles.radius) rmax = std::max(rmax, r);
-  core::Simulation sim(slope.particles, slope.walls, materials, settle_settings(opt, rmax));
-  SettleReport rep = settle_simulation(sim, slope, opt);
-  // Back to id order so the tags stay parallel.
-  core::Particles p = sim.particles();
-  std::vector<std::uint32_t> order(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) order[p.id[k]] = static_cast<std::uint32_t>(k);
-  p.reorder(order);
-  slope.particles = std::move(p);
-  return rep;
+  for (const core::BondBreak& b : sim.bond_breaks()) (b.mode == 1 ? rep.breaks_tension : rep.breaks_shear) += 1;
+  rep.stands = rep.converged && rep.true_displacement_m < rep.true_limit_m &&
+               rep.hold_displacement_m >= 0.0 && rep.hold_displacement_m < rep.hold_limit_m;
+  out.report = rep;
+  return out;
 }
 
 }  // namespace runout::profiles

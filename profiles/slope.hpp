@@ -28,6 +28,10 @@ struct SlopeOptions {
   /// smallest particle radius (terrain detail below that cannot be resolved by the disks).
   double simplify_tolerance_m = 0.0;
   double end_wall_height_m = 5.0;      ///< domain-end walls above the terrain ends [m]
+  /// No wall at the downstream end (the last station): material that gets there falls off
+  /// the end of the terrain and leaves the domain, as where a section ends in a stream that
+  /// carries the debris away, instead of piling up against a wall that is not there.
+  bool open_end = false;
   std::vector<double> zone_breaks_deg{15.0, 25.0, 35.0};  ///< see zones_by_inclination()
   double grid_column_m = 10.0;  ///< tag grid: column width along x from x_begin [m]
   double grid_row_m = 0.5;      ///< tag grid: row height by depth below the ground [m]
@@ -70,7 +74,14 @@ struct PackedSlope {
 PackedSlope build_slope(const Profile& profile, const SlopeOptions& opt);
 
 struct SettleOptions {
-  double local_damping = 0.7;  ///< PFC local damping alpha (PFC's default value 0.7)
+  double local_damping = 0.7;  ///< PFC local damping alpha while settling (PFC's default 0.7)
+  /// The holding material the packing settles as: each material's friction and rolling
+  /// friction raised to at least these, so that the disks take up their weight in place, as
+  /// the soil of a slope that has stood for years carries its weight, instead of rolling
+  /// down a 40 degree slope before any bond exists (PFC practice: bring the packing to
+  /// equilibrium, then install the bonds). 0 = settle as the true material.
+  double holding_fric = 1.0;
+  double holding_rr_fric = 0.5;
   /// Settled when kinetic energy < kinetic_fraction * M g h, with M the total mass, g the
   /// gravity magnitude and h the body's mean vertical thickness (area / length): the
   /// potential-energy scale of the layer collapsing onto its base. 1e-9, not 1e-6: for
@@ -82,63 +93,74 @@ struct SettleOptions {
   /// Consecutive checks below the threshold needed (local damping makes the kinetic
   /// energy of a rearranging packing dip close to zero at turning points).
   int quiet_checks = 10;
-  /// After settling, the run continues for hold_time_s; the slope stands when no disk
-  /// moves farther than hold_displacement_m in that time (<= 0: 1 % of the smallest
-  /// radius). A slope that fails accelerates: a block on a plane inclined at theta with
-  /// friction mu moves 0.5 g (sin theta - mu cos theta) t^2 in t, 0.3 m in 1 s at 20 deg
-  /// with mu = 0.3; settling compaction of a loose packing stops.
+  /// > 0: parallel bonds (between materials with pb_emod > 0) are installed on the settled
+  /// packing between disks closer than this gap [m] (paper Table 3: gap 0.1 m), stress-free,
+  /// before the hold. The Verlet skin is raised to the gap if it is smaller.
+  double bond_gap_m = 0.0;
+  /// After settling and bonding, the true material is held for hold_time_s with local
+  /// damping hold_local_damping; the slope stands when no disk moves farther than
+  /// hold_displacement_m in that time (<= 0: 1 % of the smallest radius). Quasi-static by
+  /// default: in nature strength and load change slowly, and the switch from the holding to
+  /// the true material is not a shock the slope ever felt. A slope that fails still
+  /// accelerates: a block on a plane inclined at theta with friction mu moves
+  /// (1 - alpha) 0.5 g (sin theta - mu cos theta) t^2 in t under local damping alpha, 9 cm in
+  /// 1 s at 20 deg with mu = 0.3 and alpha = 0.7, 30 times the default limit for 0.3 m disks.
   double hold_time_s = 1.0;
   double hold_displacement_m = 0.0;
-  /// Largest displacement while settling for the slope to count as standing [m]; <= 0:
-  /// twice the largest diameter. Settling compacts a loose packing by up to about a
-  /// diameter (docs/profiles.md); a slope that fails moves much farther.
-  double max_settle_displacement_m = 0.0;
-  core::Settings settings;  ///< law, time step, gravity; local damping is overridden
-  /// > 0: install parallel bonds (between materials with pb_emod > 0) closer than this gap
-  /// [m] before settling, so the slope settles as the cemented soil it is (paper Table 3:
-  /// gap 0.1 m). The Verlet skin is raised to the gap if it is smaller.
-  double bond_gap_m = 0.0;
-  /// Called right after the bonds are installed, before gravity is switched on (e.g. to
-  /// make the bonds strong while the slope takes up its weight).
-  std::function<void(core::Simulation&)> after_bonding;
-  /// Called once the slope has settled, before the hold (e.g. to restore the true bond
-  /// strength, so that the hold tests whether the slope stands with it).
-  std::function<void(core::Simulation&)> before_hold;
+  double hold_local_damping = 0.7;
+  /// Before the hold, the packing settles again as the true material (same damping and
+  /// criterion), since a packing held by rolling resistance and high friction rearranges a
+  /// little without them. Largest displacement allowed in that stage for the slope to count
+  /// as standing [m]; <= 0: twice the body's mean vertical thickness. A loose layer compacts
+  /// by about its thickness (disks drop into gaps, the layer shortens against its toe:
+  /// 2.1 m on the 1.6 m Malin bench, tests/profiles/test_slope.cpp); a slope that fails
+  /// slides tens of metres or never comes to rest. The stage stops as soon as a disk has
+  /// moved farther (the slope fails; converged stays false).
+  double true_displacement_m = 0.0;
+  core::Settings settings;  ///< law, time step, gravity; its local damping applies after the hold
 };
 
 struct SettleReport {
-  bool converged = false;  ///< kinetic energy fell below the threshold
-  bool stands = false;     ///< converged, moved little while settling, and still during the hold
-  double settle_limit_m = 0.0;  ///< the settling displacement it was compared with [m]
-  std::uint64_t steps = 0;
-  double time_s = 0.0;
-  double kinetic_J = 0.0;           ///< at the end [J per m of width]
+  bool converged = false;  ///< kinetic energy fell below the threshold, held and then true
+  bool held_converged = false;  ///< ... as the holding material (the first stage)
+  bool stands = false;     ///< converged, and still during the hold with the true material
+  std::uint64_t steps = 0;          ///< settling steps as the holding material
+  std::uint64_t true_steps = 0;     ///< settling steps as the true material
+  double true_displacement_m = 0.0; ///< largest displacement while settling as the true material [m]
+  double true_limit_m = 0.0;        ///< the limit it was compared with [m]
+  double time_s = 0.0;              ///< simulated settling time, both stages [s]
+  double kinetic_J = 0.0;           ///< at the end of settling [J per m of width]
   double threshold_J = 0.0;         ///< kinetic_fraction * M g h [J per m]
-  double max_displacement_m = 0.0;  ///< largest displacement while settling [m]
+  /// Largest displacement while settling as the holding material [m]: it compacts the packing
+  /// (on a long steep stretch the compaction adds up downslope); not a failure criterion.
+  double max_displacement_m = 0.0;
   std::uint32_t max_displacement_id = 0;
-  double hold_displacement_m = 0.0;  ///< largest displacement during the hold [m]
-  double hold_limit_m = 0.0;         ///< the limit it was compared with [m]
+  double hold_displacement_m = -1.0;  ///< largest displacement during the hold [m]; -1: not held
+  double hold_limit_m = 0.0;          ///< the limit it was compared with [m]
+  double hold_kinetic_J = 0.0;        ///< at the end of the hold [J per m]
   std::size_t bonds_installed = 0;
-  std::size_t bonds_intact = 0;      ///< at the end
-  std::size_t breaks_tension = 0;    ///< bonds broken in tension while settling
-  std::size_t breaks_shear = 0;      ///< ... and in shear
-  double first_break_s = -1.0;       ///< when the first bond broke [s]; -1: none did
-  double last_break_s = -1.0;        ///< when the last one broke [s]
+  std::size_t bonds_intact = 0;       ///< at the end of the hold
+  std::size_t breaks_tension = 0;     ///< bonds broken in tension during the hold
+  std::size_t breaks_shear = 0;       ///< ... and in shear
 };
 
-/// Settles the packed slope under gravity with local damping; writes the settled state
-/// back to slope.particles (id order). Throws core::InputError if the kernel refuses
-/// the scene.
-SettleReport settle(PackedSlope& slope, const core::MaterialTable& materials,
-                    const SettleOptions& opt);
-
-/// The kernel settings settle() uses: opt.settings with its local damping, and a skin that
-/// covers the bond gap. r_max: the largest particle radius [m].
+/// The kernel settings of the standing slope: opt.settings with a skin that covers the bond
+/// gap. r_max: the largest particle radius [m]. Use them to rebuild the simulation that
+/// settle() returns (e.g. before restoring a checkpoint into it).
 core::Settings settle_settings(const SettleOptions& opt, double r_max);
 
-/// settle() on a simulation the caller owns (built from slope.particles and slope.walls
-/// with settle_settings()), which keeps its bonds and contact history for what follows.
-SettleReport settle_simulation(core::Simulation& sim, const PackedSlope& slope,
-                               const SettleOptions& opt);
+/// A slope brought to rest: the simulation of the true materials (bonds installed, after the
+/// hold) and the report.
+struct SettledSlope {
+  core::Simulation sim;
+  SettleReport report;
+};
+
+/// Settles the packed slope under gravity as the holding material, writes the settled
+/// positions back to slope.particles (id order, at rest), installs the bonds on the settled
+/// packing, and holds it as the true materials. Throws core::InputError if the kernel
+/// refuses the scene.
+SettledSlope settle(PackedSlope& slope, const core::MaterialTable& materials,
+                    const SettleOptions& opt);
 
 }  // namespace runout::profiles

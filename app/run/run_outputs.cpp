@@ -65,8 +65,9 @@ nlohmann::json transect_summary(const scenario::Scenario& sc, const TransectRun&
   j["settle"] = {{"converged", r.settle.converged}, {"steps", r.settle.steps},
                  {"max_displacement_m", r.settle.max_displacement_m},
                  {"max_displacement_from_station_m", r.settle_worst_from_m},
-                 {"displacement_limit_m", r.settle.settle_limit_m},
-                 {"bonds_installed_at_rest", r.bonds_installed},
+                 {"holding_material", {{"fric_at_least", r.settle_holding_fric},
+                                       {"rr_fric_at_least", r.settle_holding_rr_fric}}},
+                 {"bonds_installed_after_settling", r.bonds_installed},
                  {"dry_hold_displacement_m", r.dry_hold_displacement_m},
                  {"dry_hold_limit_m", r.dry_hold_limit_m}, {"stands_dry", r.stands_dry}};
   j["left_domain"] = {{"particles", r.escaped}, {"kinetic_energy_J", r.escaped_kinetic_J},

@@ -100,67 +100,36 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   st.local_damping = sc.run.local_damping;
   st.skin = std::max(0.2 * su.slope.packing.r_max_m, su.bond_gap_m);
 
-  double rmax = 0.0, rmin = 1e300;
-  for (double rad : r.slope.particles.radius) {
-    rmax = std::max(rmax, rad);
-    rmin = std::min(rmin, rad);
-  }
-  // Settling: the packing takes up its weight held in place, as a slope that has stood for
-  // years carries its weight; then the true material takes over, and a dry hold with the
-  // run's damping shows whether the slope stands with its own strength before any trigger.
-  //  - Bonded material: bonds are installed at rest (after the overlaps relax without
-  //    gravity, paper Table 3 gap) and made kHeldBonds times stronger while gravity loads
-  //    the slope; their true strength returns before the hold, so a bond loaded beyond it
-  //    breaks then, as it would in the standing slope.
-  //  - Unbonded material: it settles as a holding material (friction settle_fric, rolling
-  //    resistance settle_rr_fric) in a separate simulation; the run starts from its
-  //    positions with the true material.
-  constexpr double kHeldBonds = 1e6;
+  double rmax = 0.0;
+  for (double rad : r.slope.particles.radius) rmax = std::max(rmax, rad);
+  // Settling (profiles::settle): the packing takes up its weight as a holding material
+  // (friction run.settle_fric, rolling friction run.settle_rr_fric), as a slope that has
+  // stood for years carries its weight; then the true material takes over, its bonds
+  // installed stress-free on the settled packing (paper Table 3 gap; PFC practice: bring
+  // the packing to equilibrium, then bond it), and a dry hold with the run's damping shows
+  // whether the slope stands with its own strength before any trigger.
   const bool bonded = su.bond_gap_m > 0.0;
   profiles::SettleOptions so = su.settle;
   so.settings = st;
   so.bond_gap_m = bonded ? su.bond_gap_m : 0.0;
-  so.hold_time_s = bonded ? sc.run.dry_hold_s : 0.0;
-  so.after_bonding = [&](core::Simulation& s) { s.scale_bond_strength(kHeldBonds); };
-  so.before_hold = [&](core::Simulation& s) {
-    s.scale_bond_strength(1.0 / kHeldBonds);
-    s.set_local_damping(sc.run.local_damping);
-  };
+  so.hold_time_s = sc.run.dry_hold_s;
+  so.holding_fric = sc.run.settle_fric;
+  so.holding_rr_fric = sc.run.settle_rr_fric;
+  r.settle_holding_fric = so.holding_fric;
+  r.settle_holding_rr_fric = so.holding_rr_fric;
   const std::vector<double> packed_x = r.slope.particles.x;  // by id
-  if (!r.resumed && !bonded) {
-    report("settling", 0.0, 0.0, -1.0);
-    core::Material held = su.material;
-    held.fric = std::max(held.fric, sc.run.settle_fric);
-    held.rr_fric = std::max(held.rr_fric, sc.run.settle_rr_fric);
-    core::MaterialTable held_table;
-    held_table.add(held);
-    r.settle = profiles::settle(r.slope, held_table, so);
-    for (std::size_t i = 0; i < r.slope.particles.size(); ++i)
-      r.slope.particles.vx[i] = r.slope.particles.vy[i] = r.slope.particles.omega[i] = 0.0;
-  }
-  core::Simulation sim(r.slope.particles, r.slope.walls, run_table, profiles::settle_settings(so, rmax));
-  sim.set_local_damping(sc.run.local_damping);
-  r.dry_hold_limit_m = 0.01 * rmin;
+  if (!r.resumed) report("settling", 0.0, 0.0, -1.0);
+  profiles::SettledSlope settled =
+      r.resumed ? profiles::SettledSlope{core::Simulation(r.slope.particles, r.slope.walls, run_table,
+                                                          profiles::settle_settings(so, rmax)),
+                                         {}}
+                : profiles::settle(r.slope, run_table, so);
+  core::Simulation& sim = settled.sim;
   if (!r.resumed) {
-    if (bonded) {
-      report("settling", 0.0, 0.0, -1.0);
-      r.settle = profiles::settle_simulation(sim, r.slope, so);  // with its dry hold
-      r.bonds_installed = r.settle.bonds_installed;
-      r.dry_hold_displacement_m = r.settle.converged ? r.settle.hold_displacement_m : -1.0;
-    } else if (sc.run.dry_hold_s > 0.0) {
-      report("holding dry", 0.0, 0.0, -1.0);
-      std::vector<double> bx(sim.particles().size()), by(bx.size());
-      for (std::size_t i = 0; i < bx.size(); ++i) {
-        bx[sim.particles().id[i]] = sim.particles().x[i];
-        by[sim.particles().id[i]] = sim.particles().y[i];
-      }
-      sim.run(static_cast<std::uint64_t>(std::ceil(sc.run.dry_hold_s / sim.dt())));
-      double dmax = 0.0;
-      const core::Particles& p = sim.particles();
-      for (std::size_t i = 0; i < p.size(); ++i)
-        dmax = std::max(dmax, std::hypot(p.x[i] - bx[p.id[i]], p.y[i] - by[p.id[i]]));
-      r.dry_hold_displacement_m = dmax;
-    }
+    r.settle = settled.report;
+    r.bonds_installed = r.settle.bonds_installed;
+    r.dry_hold_displacement_m = r.settle.hold_displacement_m;
+    r.dry_hold_limit_m = r.settle.hold_limit_m;
     r.settle_worst_from_m = packed_x.at(r.settle.max_displacement_id);
     // The pre-trigger state, by id, for the figures.
     const core::Particles& p = sim.particles();
@@ -168,12 +137,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
       r.slope.particles.x[p.id[i]] = p.x[i];
       r.slope.particles.y[p.id[i]] = p.y[i];
     }
-    // Stands: settled without sliding away (profiles::settle's displacement limit) and
-    // still during the dry hold with the true material.
-    r.stands_dry = r.settle.converged && r.settle.max_displacement_m < r.settle.settle_limit_m &&
-                   r.dry_hold_displacement_m >= 0.0 && r.dry_hold_displacement_m < r.dry_hold_limit_m;
+    r.stands_dry = r.settle.stands;
   }
-  r.dt_s = sim.dt();
 
   RecorderOptions ro;
   ro.x_begin_m = input.profile.x.front();
@@ -196,7 +161,7 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
                  {"settle_converged", r.settle.converged ? 1.0 : 0.0},
                  {"settle_steps", static_cast<double>(r.settle.steps)},
                  {"settle_max_displacement_m", r.settle.max_displacement_m},
-                 {"settle_limit_m", r.settle.settle_limit_m},
+                 {"dry_hold_limit_m", r.dry_hold_limit_m},
                  {"settle_worst_from_m", r.settle_worst_from_m},
                  {"t_trigger_s", sim.time()}};
   } else {
@@ -214,7 +179,7 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
     r.settle.converged = h.numbers["settle_converged"] != 0.0;
     r.settle.steps = static_cast<std::uint64_t>(h.numbers["settle_steps"]);
     r.settle.max_displacement_m = h.numbers["settle_max_displacement_m"];
-    r.settle.settle_limit_m = h.numbers["settle_limit_m"];
+    r.dry_hold_limit_m = h.numbers["dry_hold_limit_m"];
     r.settle_worst_from_m = h.numbers["settle_worst_from_m"];
   }
   const double prior_wall_s = r.resumed ? header->settle_wall_s : 0.0;
@@ -224,7 +189,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   r.trigger = trigger.description();
 
   // Step counts of the records and snapshots (integers, so a resumed run meets the same ones).
-  const double dt = sim.dt();
+  const double dt = sim.dt();  // restored with the checkpoint when resumed
+  r.dt_s = dt;
   const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(sc.output.record_every_s / dt)));
   const auto total = static_cast<std::uint64_t>(std::ceil(sc.run.duration_s / dt - 1e-9));
   std::vector<std::uint64_t> snap_steps{0};

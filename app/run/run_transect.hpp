@@ -1,6 +1,6 @@
 #pragma once
-// One transect from profile to deposit: pack the soil body, settle it under gravity, bond it
-// at rest, hold it dry, trigger, simulate, record. Checkpoints by wall-clock time; a resumed
+// One transect from profile to deposit: pack the soil body, settle it under gravity as a
+// holding material, bond the settled packing, hold it dry, trigger, simulate, record. Checkpoints by wall-clock time; a resumed
 // run ends with the same numbers as an uninterrupted one (bit for bit: the kernel's whole
 // state is restored, core::Simulation::visit_state).
 #include <cstdint>
@@ -42,7 +42,9 @@ struct TransectRun {
   profiles::PackedSlope slope;       ///< as packed; particles as settled (pre-trigger)
   profiles::SettleReport settle;     ///< settling (zeros when resumed past it)
   double settle_worst_from_m = 0.0;  ///< packed station of the disk that moved most while settling [m]
-  std::size_t bonds_installed = 0;
+  double settle_holding_fric = 0.0;     ///< the holding material's friction floor while settling
+  double settle_holding_rr_fric = 0.0;  ///< and its rolling friction floor
+  std::size_t bonds_installed = 0;      ///< on the settled packing
   double dry_hold_displacement_m = -1.0;  ///< largest displacement during the dry hold [m]
   double dry_hold_limit_m = 0.0;
   bool stands_dry = false;

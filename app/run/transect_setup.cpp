@@ -59,6 +59,7 @@ TransectSetup setup_transect(const scenario::Scenario& sc, const TransectInput& 
   so.rough_base = sl.rough_base;
   so.simplify_tolerance_m = sl.simplify_tolerance_m;
   so.end_wall_height_m = sl.end_wall_height_m;
+  so.open_end = sl.open_end;
   const double x_last = t.profile.x.empty() ? 0.0 : t.profile.x.back();
   if (sl.source_to_m > x_last)
     throw std::runtime_error(fmt::format("{}: slope.source_to_m = {} m is beyond the end of "

@@ -39,18 +39,22 @@ TriggerDriver::TriggerDriver(const scenario::Trigger& trigger, const profiles::P
                                  "their value", trigger_.bond_strength_factor) + ramp;
       break;
   }
+  if (trigger_.kind != K::BondDegradation && trigger_.bond_strength_factor < 1.0)
+    description_ += fmt::format("; wetting weakens every bond: pb_coh and pb_ten drop to {} of their "
+                                "value", trigger_.bond_strength_factor);
 }
 
 void TriggerDriver::apply(core::Simulation& sim, double t_s) {
   using K = scenario::Trigger::Kind;
   const double f = trigger_.ramp_s > 0.0 ? std::clamp(t_s / trigger_.ramp_s, 0.0, 1.0) : 1.0;
   if (f == applied_fraction_) return;
-  if (trigger_.kind == K::BondDegradation) {
+  if (trigger_.bond_strength_factor < 1.0) {
     // Strength goes from 1 to the factor; scale by the ratio to what is applied already.
     const double before = applied_fraction_ < 0.0 ? 1.0 : 1.0 - applied_fraction_ * (1.0 - trigger_.bond_strength_factor);
     const double now = 1.0 - f * (1.0 - trigger_.bond_strength_factor);
     if (before > 0.0) sim.scale_bond_strength(now / before);
-  } else {
+  }
+  if (trigger_.kind != K::BondDegradation) {
     core::PoreWater w;
     // Seepage per bulk volume i gamma_w (Craig): a disk's share of the bulk volume is its
     // area / (1 - n), n the packing's 2D porosity.

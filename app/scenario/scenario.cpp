@@ -200,6 +200,7 @@ Slope read_slope(const SectionValues& sv, Checker& c, const std::vector<std::str
   s.grid_row_m = sv.number("grid_row_m");
   s.simplify_tolerance_m = sv.number("simplify_tolerance_m");
   s.end_wall_height_m = sv.number("end_wall_height_m");
+  s.open_end = sv.boolean("open_end");
   s.rough_base = sv.boolean("rough_base");
 
   check_material_ref(c, sv, "material", s.material, mats);
@@ -235,10 +236,6 @@ Trigger read_trigger(const SectionValues& sv, Checker& c) {
     if (sv.given("phreatic_depth_m") && t.kind != Trigger::Kind::PhreaticRise)
       c.at(sv, "phreatic_depth_m", fmt::format("trigger.phreatic_depth_m: applies to kind = "
                                                "\"phreatic_rise\" only (kind is \"{}\")", kind));
-    if (sv.given("bond_strength_factor") && t.kind != Trigger::Kind::BondDegradation)
-      c.at(sv, "bond_strength_factor",
-           fmt::format("trigger.bond_strength_factor: applies to kind = \"bond_degradation\" "
-                       "only (kind is \"{}\")", kind));
   }
   return t;
 }
@@ -431,6 +428,13 @@ Scenario build(const toml::table& root, const std::filesystem::path& file) {
     if (it != mats.end() && !sc.material(sc.slope->material).bonded())
       c.at(trig, "kind", fmt::format("trigger.kind = \"bond_degradation\": slope material '{}' "
                                      "has no bonds (pb_emod_pa = 0)", sc.slope->material));
+  } else if (sc.trigger.bond_strength_factor < 1.0 && sc.slope && trig.ok("bond_strength_factor")) {
+    const auto it = std::find(mats.begin(), mats.end(), sc.slope->material);
+    if (it != mats.end() && !sc.material(sc.slope->material).bonded())
+      c.at(trig, "bond_strength_factor",
+           fmt::format("trigger.bond_strength_factor = {}: slope material '{}' has no bonds to "
+                       "weaken (pb_emod_pa = 0); leave it at 1", sc.trigger.bond_strength_factor,
+                       sc.slope->material));
   }
 
   // Programming check: the loader above reads every option schema.cpp declares.

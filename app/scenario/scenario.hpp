@@ -91,6 +91,7 @@ struct Slope {
   double grid_row_m = 0.0;
   double simplify_tolerance_m = 0.0;
   double end_wall_height_m = 0.0;
+  bool open_end = false;  ///< no wall at the downstream end: debris leaves the domain there
   bool rough_base = false;
 };
 

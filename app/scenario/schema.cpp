@@ -153,6 +153,10 @@ std::vector<SectionSpec> build() {
                                    "tenth of the smallest particle radius"},
     {.key = "slope.end_wall_height_m", .unit = "m", .kind = K::Number, .default_value = 5.0,
      .min = gt(0), .description = "height of the domain-end walls above the terrain ends"},
+    {.key = "slope.open_end", .kind = K::Bool, .default_value = false,
+     .description = "no wall at the downstream end of the section: debris that reaches the last "
+                    "station falls off and leaves the domain (counted in left_domain), as where "
+                    "a stream carries it away, instead of piling against an end wall"},
     {.key = "slope.rough_base", .kind = K::Bool, .default_value = false,
      .description = "a row of fixed disks under the soil body's base, so that the soil can "
                     "interlock and bond with it instead of sliding on a smooth wall"},
@@ -163,12 +167,14 @@ std::vector<SectionSpec> build() {
      .allowed = {"saturation", "phreatic_rise", "bond_degradation"},
      .description = "saturation: the source body becomes saturated (weight and seepage forces); "
                     "phreatic_rise: the water table rises to phreatic_depth_m; "
-                    "bond_degradation: bond strengths drop to bond_strength_factor"},
+                    "bond_degradation: bond strengths drop to bond_strength_factor only"},
     {.key = "trigger.phreatic_depth_m", .unit = "m", .kind = K::Number, .default_value = 0.0,
      .min = ge(0), .description = "phreatic_rise: water table depth below the ground at the end"},
     {.key = "trigger.bond_strength_factor", .kind = K::Number, .default_value = 1.0,
      .min = ge(0), .max = le(1),
-     .description = "bond_degradation: fraction of pb_coh/pb_ten left at the end"},
+     .description = "fraction of pb_coh and pb_ten left at the end of the trigger, for every "
+                    "kind: with saturation or phreatic_rise, the strength that wetting takes "
+                    "(loss of suction and cementation); 1 = none"},
     {.key = "trigger.ramp_s", .unit = "s", .kind = K::Number, .default_value = 0.0, .min = ge(0),
      .description = "time over which the trigger is applied; 0 = at once"},
   }});

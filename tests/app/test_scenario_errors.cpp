@@ -217,9 +217,14 @@ TEST(ScenarioErrors, HookeNeedsStiffness) {
 
 TEST(ScenarioErrors, TriggerKeysOfAnotherKind) {
   const std::string text = with("5trigger", "[trigger]\nkind = \"saturation\"\n"
-                                            "bond_strength_factor = 0.5\n");
-  EXPECT_THAT(error_of(text), HasSubstr("trigger.bond_strength_factor: applies to kind = "
-                                        "\"bond_degradation\" only (kind is \"saturation\")"));
+                                            "phreatic_depth_m = 0.5\n");
+  EXPECT_THAT(error_of(text), HasSubstr("trigger.phreatic_depth_m: applies to kind = "
+                                        "\"phreatic_rise\" only (kind is \"saturation\")"));
+  // Weakening on wetting needs bonds to weaken.
+  const std::string weakened = with("5trigger", "[trigger]\nkind = \"saturation\"\n"
+                                                "bond_strength_factor = 0.5\n");
+  EXPECT_THAT(error_of(weakened), HasSubstr("trigger.bond_strength_factor = 0.5: slope material "
+                                            "'soil' has no bonds to weaken"));
   // bond_degradation needs bonds in the slope material
   const std::string unbonded = with("5trigger", "[trigger]\nkind = \"bond_degradation\"\n");
   EXPECT_THAT(error_of(unbonded), HasSubstr("slope material 'soil' has no bonds"));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/error.hpp"
 #include "tests/core/scene.hpp"
 
 using namespace runout::test;
@@ -116,4 +117,35 @@ TEST(Energy, StableAtNineTenthsOfTheLimit) {
     worst_growth = std::max(worst_growth, (e.kinetic() + e.potential + e.strain) - e0);
   }
   EXPECT_LT(worst_growth, 1e-3 * scale);
+}
+
+// Simulation::set_friction (a slope settled as a holding material continues as the true
+// one): a packing collapses with friction 1.0 and rolling resistance 0.5, then goes on with
+// friction 0.3 and no rolling resistance. Contact history is kept, the stored rolling
+// springs are released as rolling dissipation, and the balance closes across the change
+// within the 1 % of BalanceClosesInDampedCollapse.
+TEST(Energy, BalanceClosesAcrossAFrictionChange) {
+  Settings s;
+  s.dt_safety = 0.2;
+  s.local_damping = 0.3;
+  Material held = linear_material(1e7, 1.0, 0.2);
+  held.rr_fric = 0.5;
+  Simulation sim = box_of_disks(held, 6, 6, 1.0, s);
+  const double e0 = sim.energy().balance();
+  sim.run(20000);
+  Material soft = held;
+  soft.fric = 0.3;
+  soft.rr_fric = 0.0;
+  const double rolling_before = sim.energy().dissipated_rolling;
+  sim.set_friction(table_of(soft));
+  EXPECT_FALSE(sim.materials().any_rolling());
+  EXPECT_GE(sim.energy().dissipated_rolling, rolling_before);  // released, never taken back
+  sim.run(20000);
+  const Energy e = sim.energy();
+  ASSERT_GT(e.dissipated(), 0.0);
+  EXPECT_LT(std::abs(e.balance() - e0), 0.01 * e.dissipated());
+  // Anything but friction is refused: a stiffer material would change the time step.
+  Material stiffer = soft;
+  stiffer.emod = 2e7;
+  EXPECT_THROW(sim.set_friction(table_of(stiffer)), InputError);
 }

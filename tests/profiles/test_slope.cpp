@@ -78,14 +78,15 @@ TEST(Slope, SettledMalinBenchStands) {
   ASSERT_GT(s.particles.size(), 100u);
   rp::SettleOptions so;
   so.max_steps = 100000;
-  const rp::SettleReport r = rp::settle(s, table3(), so);
+  const rp::SettleReport r = rp::settle(s, table3(), so).report;
   // Negligible kinetic energy: below 1e-9 M g h (see SettleOptions::kinetic_fraction)
   // for 10 consecutive checks, and still so after the 1 s hold.
   EXPECT_TRUE(r.converged) << "KE " << r.kinetic_J << " J after " << r.steps << " steps";
   EXPECT_LT(r.kinetic_J, r.threshold_J);
   // Stands: during the 1 s hold no disk moves 1 % of r_min (3 mm); a failing layer would
   // accelerate and move decimetres in that time.
-  EXPECT_TRUE(r.stands) << "hold displacement " << r.hold_displacement_m << " m";
+  EXPECT_TRUE(r.stands) << "hold displacement " << r.hold_displacement_m << " m, as the true material "
+                        << r.true_displacement_m << " m (limit " << r.true_limit_m << " m)";
   EXPECT_LT(r.hold_displacement_m, r.hold_limit_m);
   // Settling itself compacts the loose two-disk layer (porosity about 0.3, see the
   // packing note): disks drop into gaps and the layer shortens against the toe step, by
@@ -98,14 +99,63 @@ TEST(Slope, SettledMalinBenchStands) {
 
 TEST(Slope, DryUnbondedFortyDegreeSourceFails) {
   // Zone 4 (40 deg, x = 0-60 m): tan 40 deg = 0.84 > fric 0.3, factor of safety 0.36;
-  // without the paper's parallel bonds the dry layer cannot stand and runs out.
+  // without the paper's parallel bonds the dry layer cannot stand. It settles held (the
+  // holding material, fric 1.0 > 0.84), then the true material slides in the hold.
   rp::PackedSlope s = rp::build_slope(malin(), stretch(0.0, 60.0));
   rp::SettleOptions so;
-  so.max_steps = 20000;  // 13.6 s of simulated time at the automatic time step
-  const rp::SettleReport r = rp::settle(s, table3(), so);
+  so.max_steps = 200000;
+  const rp::SettleReport r = rp::settle(s, table3(), so).report;
   EXPECT_FALSE(r.stands);
-  // Runs over the 1.6 m toe step and down the 30 deg zone 3: more than 10 m.
-  EXPECT_GT(r.max_displacement_m, 10.0);
+  // Held, the layer comes to rest (fric 1.0 > tan 40 deg); as the true material it slides
+  // farther than the stage's limit (twice the layer thickness, 3.2 m) and the stage stops.
+  ASSERT_TRUE(r.held_converged) << r.steps;
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.true_displacement_m, r.true_limit_m);
+  EXPECT_DOUBLE_EQ(r.true_limit_m, 2.0 * s.body.mean_thickness_m);
+}
+
+// Issue 4: the settled Malin slope stands. The steep part of the source (zones 4 and 3,
+// 40 and 30 deg, x = 0-170 m) as the paper's bonded Table 3 material on a rough base: the
+// bonds are installed on the settled packing, and the dry hold with the true strengths and
+// no local damping moves no disk by 1 % of r_min (3 mm) and breaks no bond. Infinite-slope
+// check that it should: 36 kPa of cohesion (Table 1) against a shear stress of
+// rho g h sin(b) cos(b) = 1335 * 9.81 * 1.5 * 0.49 = 9.6 kPa at 40 deg: a factor of safety
+// above 3 from cohesion alone.
+TEST(Slope, SettledBondedMalinSourceStandsDry) {
+  rp::SlopeOptions o = stretch(0.0, 170.0);
+  o.use_profile_bedrock = false;
+  o.soil_thickness_m = 1.5;  // GSI
+  o.rough_base = true;
+  rp::PackedSlope s = rp::build_slope(malin(), o);
+  runout::core::Material m = table3()[0];
+  m.pb_emod = 20e6;  // Table 3: pb_emod 20 MPa, pb_kratio 2, pb_coh 27 kPa, pb_ten 153 kPa, pb_fa 10 deg
+  m.pb_kratio = 2.0;
+  m.pb_coh = 27e3;
+  m.pb_ten = 153e3;
+  m.pb_fa_deg = 10.0;
+  runout::core::MaterialTable t;
+  t.add(m);
+  rp::SettleOptions so;
+  so.bond_gap_m = 0.1;  // Table 3 gap
+  so.hold_time_s = 1.0;
+  so.hold_local_damping = 0.0;  // a dynamic hold, harder than the default quasi-static one
+  const rp::SettledSlope settled = rp::settle(s, t, so);
+  const rp::SettleReport& r = settled.report;
+  ASSERT_TRUE(r.converged);
+  // Every disk that can move is bonded to a neighbour or to the base.
+  std::vector<int> bonds(settled.sim.particles().size(), 0);
+  for (std::size_t k = 0; k < settled.sim.bonds().size(); ++k) {
+    ++bonds[settled.sim.bonds().i[k]];
+    ++bonds[settled.sim.bonds().j[k]];
+  }
+  for (std::size_t i = 0; i < bonds.size(); ++i) {
+    if (settled.sim.particles().inv_mass[i] > 0.0) {
+      EXPECT_GT(bonds[i], 0) << "disk " << settled.sim.particles().id[i];
+    }
+  }
+  EXPECT_TRUE(r.stands) << "hold displacement " << r.hold_displacement_m << " m";
+  EXPECT_LT(r.hold_displacement_m, r.hold_limit_m);
+  EXPECT_EQ(r.breaks_tension + r.breaks_shear, 0u);
 }
 
 // The rough base: fixed disks of radius r_min tangent to the base line from below (centre
