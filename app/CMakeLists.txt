@@ -16,6 +16,7 @@ add_library(runout_app STATIC
   cmd_transect.cpp
   cmd_validate.cpp
   lammps_data.cpp
+  limits.cpp
   output_files.cpp
   run/checkpoint.cpp
   run/recorder.cpp

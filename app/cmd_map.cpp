@@ -3,6 +3,7 @@
 // station's map position and the DEM's grid and CRS; maps/ does the rest.
 #include "app/cmd_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 
 #include "app/cmd_transect.hpp"
+#include "app/limits.hpp"
 #include "app/output_files.hpp"
 #include "app/scenario/scenario.hpp"
 #include "maps/envelopes.hpp"
@@ -137,6 +139,23 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
                                l.id + "' are on different DEMs (" + lines.front().dem.string() +
                                ", " + l.dem.string() + "); one map needs one DEM");
 
+  // The raster grid, checked against map.max_raster_cells before any transect is run or
+  // any raster is allocated (app/limits.hpp). The cell count is computed in floating point
+  // from the DEM's extent: an absurd cell size must not overflow the grid's int columns.
+  const fs::path dem = lines.front().dem;
+  {
+    const maps::Grid native = maps::grid_of_raster(dem, 0.0);
+    double nx = native.nx, ny = native.ny;
+    std::string from = "the grid of the DEM " + dem.string() + " (map.cell_size_m = 0)";
+    if (mo.cell_size_m > 0.0) {
+      nx = std::max(1.0, std::round(native.nx * native.dx_m / mo.cell_size_m));
+      ny = std::max(1.0, std::round(native.ny * native.dy_m / mo.cell_size_m));
+      from = "map.cell_size_m = " + g(mo.cell_size_m) + " m over the DEM " + dem.string() + " (" +
+             g(native.nx * native.dx_m) + " m x " + g(native.ny * native.dy_m) + " m)";
+    }
+    check_raster_cells(sc, nx, ny, from);
+  }
+
   // Envelopes, with each station placed on its map line.
   std::vector<maps::MapTransect> mts;
   for (const auto& l : lines) {
@@ -156,7 +175,6 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
 
   const fs::path rules_file = mo.intensity_rules ? *mo.intensity_rules : default_rules();
   const maps::IntensityRules rules = maps::load_intensity_rules(rules_file);
-  const fs::path dem = lines.front().dem;
   const maps::Grid grid = maps::grid_of_raster(dem, mo.cell_size_m);
   if (lines.front().line.crs != grid.crs_name)
     throw std::runtime_error(dem.string() + ": transects were walked in " +

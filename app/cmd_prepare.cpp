@@ -18,6 +18,7 @@
 #include "app/io/geopackage.hpp"   // io outputs (walls.gpkg)
 #include "app/io/hdf5_slope.hpp"   // io outputs (slope.h5)
 #include "app/io/section_png.hpp"  // io outputs (slope.png)
+#include "app/limits.hpp"
 #include "app/output_files.hpp"
 #include "app/scenario/scenario.hpp"
 #include "core/material.hpp"
@@ -54,6 +55,9 @@ struct PrepareOptions {
   double erodible_bed_m = 0.0;             ///< erodible bed depth beyond the source [m]
   double erodible_to_m = 0.0;              ///< [m]
   std::string material_note = "paper Table 3 without the parallel bond (bonds are not modelled yet)";
+  std::string transect_id;  ///< the scenario's transect, for messages
+  std::filesystem::path scenario_file;  ///< absolute, for messages
+  std::int64_t max_particles = default_limit("run.max_particles");  ///< the scenario's run.max_particles
 };
 
 // Table 3 of the paper ('linear pbond' field parameters) without the bond, which the
@@ -110,6 +114,9 @@ PrepareOptions from_scenario(const PrepareOptions& cli) {
   o.dmax_m = ms.dmax_m;
   o.porosity = ms.porosity;
   o.seed = sc.run.seed;
+  o.transect_id = t.id;
+  o.scenario_file = sc.file;
+  o.max_particles = sc.run.max_particles;
   o.settle_local_damping = sc.run.settle_local_damping;
   if (cli.threads == 0) o.threads = sc.run.threads;
   const scenario::KernelMaterial km = scenario::to_kernel(ms);
@@ -147,6 +154,9 @@ int run_prepare(const PrepareOptions& cli) {
   so.erodible_to_m = o.erodible_to_m;
   const core::Material material = o.material ? *o.material : table3_unbonded();
   so.density = material.density;
+  // Refused before packing if the particle count would exhaust memory (app/limits.hpp).
+  check_transect_particles(o.scenario_file, o.scenario.empty() ? o.profile : o.transect_id, profile,
+                           so, o.max_particles);
   profiles::PackedSlope slope = profiles::build_slope(profile, so);
   const double t_pack = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

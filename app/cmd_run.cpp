@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/limits.hpp"
 #include "app/output_files.hpp"
 #include "app/run/run_outputs.hpp"
 #include "app/run/run_transect.hpp"
@@ -100,7 +101,6 @@ int run_all(const RunOptions& o) {
   const int threads = o.threads > 0 ? o.threads : sc.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
   const std::filesystem::path out = o.out.empty() ? sc.output.directory : std::filesystem::path(o.out);
-  make_output_dir(out);
   std::vector<run::TransectInput> inputs = run::load_transects(sc);
   if (!o.only.empty()) {
     std::vector<run::TransectInput> kept;
@@ -109,6 +109,10 @@ int run_all(const RunOptions& o) {
     if (kept.empty()) throw std::runtime_error("--transect: none of the given ids is in " + o.scenario);
     inputs = std::move(kept);
   }
+  // Sizes that would exhaust memory or disk are refused before anything is packed or
+  // written (app/limits.hpp); the output folder is made only after this check.
+  check_run_limits(sc, inputs);
+  make_output_dir(out);
   ProgressSink sink(o.quiet);
   nlohmann::json summary = {{"scenario", sc.file.string()}, {"site", sc.site.name},
                             {"runout", "0.1.0"}, {"threads", omp_get_max_threads()},
@@ -185,6 +189,19 @@ EnsureTransectResults run_missing_transects(const std::string& scenario_file,
   const int n = threads > 0 ? threads : sc->run.threads;
   if (n > 0) omp_set_num_threads(n);
   auto inputs = std::make_shared<std::vector<run::TransectInput>>(run::load_transects(*sc));
+  // The transects that will be simulated (no finished result with these inputs) are
+  // checked against the size limits before the first one runs (app/limits.hpp).
+  std::vector<run::TransectInput> to_run;
+  for (const run::TransectInput& t : *inputs) {
+    if (!t.map_line) continue;  // CSV transects are not mapped, so not run by `runout map`
+    nlohmann::json done;
+    std::error_code ec;
+    const std::filesystem::path dir = out / t.id;
+    const bool given = std::filesystem::exists(dir / "envelopes.csv", ec) &&
+                       !std::filesystem::exists(dir / "transect.json", ec);
+    if (!given && !finished_with(dir, run::run_digest(*sc, t.id), done)) to_run.push_back(t);
+  }
+  check_run_limits(*sc, to_run);
   auto sink = std::make_shared<ProgressSink>(false);
   return [sc, inputs, sink, out](const std::string& id) {
     const std::filesystem::path dir = out / id;

@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "app/limits.hpp"
+
 namespace runout::calibrate {
 
 namespace {
@@ -83,6 +85,15 @@ CalibrationInput calibration_input(const scenario::Scenario& sc) {
           "{}: calibration.{} = {} m: too small for particles of material '{}' up to dmax_m = "
           "{} m; valid: >= {} m (4 largest particles; about 20 or more across is usual)",
           file, key, v, m.name, m.dmax_m, 4.0 * m.dmax_m));
+  // The sample is packed once per run: refused before packing if its particle count would
+  // exhaust memory (app/limits.hpp).
+  app::check_particle_limit(
+      sc.file, "calibration sample",
+      app::estimated_disks(cal.sample_width_m * cal.sample_height_m, 0.5 * m.dmin_m,
+                           0.5 * m.dmax_m, m.porosity),
+      sc.run.max_particles,
+      fmt::format("{} m x {} m at porosity {} in disks of {}-{} m diameter", cal.sample_width_m,
+                  cal.sample_height_m, m.porosity, m.dmin_m, m.dmax_m));
   in.confinements_pa = cal.confinements_pa;
   in.target_c_pa = cal.target_c_pa;
   in.target_phi_deg = cal.target_phi_deg;

@@ -258,6 +258,7 @@ Run read_run(const SectionValues& sv) {
   r.dry_hold_s = sv.number("dry_hold_s");
   r.settle_fric = sv.number("settle_fric");
   r.settle_rr_fric = sv.number("settle_rr_fric");
+  r.max_particles = sv.integer("max_particles");
   return r;
 }
 
@@ -272,6 +273,7 @@ Output read_output(const SectionValues& sv, const std::filesystem::path& folder,
   o.station_spacing_m = sv.number("station_spacing_m");
   o.arrival_threshold_m = sv.number("arrival_threshold_m");
   o.moving_speed_m_s = sv.number("moving_speed_m_s");
+  o.max_snapshot_bytes = sv.integer("max_snapshot_bytes");
   if (sv.ok("directory") && dir.empty())
     c.at(sv, "directory", "output.directory = \"\": empty; valid: a folder name");
   const auto& t = o.snapshot_times_s;
@@ -359,6 +361,7 @@ MapOptions read_map(const SectionValues& sv) {
   m.field_file = opt_path(sv, "field_file");
   m.impact_threshold_m = sv.number("impact_threshold_m");
   m.deposit_threshold_m = sv.number("deposit_threshold_m");
+  m.max_raster_cells = sv.integer("max_raster_cells");
   return m;
 }
 

@@ -116,6 +116,7 @@ struct Run {
   double settle_rr_fric = 0.0;      ///< rolling friction of the settling material
   double dry_hold_s = 0.0;          ///< dry hold after bonding, before the trigger [s]
   double checkpoint_every_s = 0.0;  ///< wall-clock seconds between checkpoints; 0 = none
+  std::int64_t max_particles = 0;   ///< estimated particles per transect above this are refused
 };
 
 struct Output {
@@ -126,6 +127,7 @@ struct Output {
   double station_spacing_m = 0.0;    ///< envelope bin width [m]; 0 = largest diameter
   double arrival_threshold_m = 0.0;  ///< flow height marking arrival [m]
   double moving_speed_m_s = 0.0;     ///< speed above which a particle counts as flowing [m/s]
+  std::int64_t max_snapshot_bytes = 0;  ///< estimated run.h5 snapshot bytes per transect above this are refused
 };
 
 struct Marker {
@@ -163,6 +165,7 @@ struct MapOptions {
   double arrival_threshold_m = 0.5;  ///< output.arrival_threshold_m (the runs' threshold)
   double impact_threshold_m = 0.5;
   double deposit_threshold_m = 0.5;
+  std::int64_t max_raster_cells = 100'000'000;  ///< raster grids with more cells are refused
 };
 
 struct Scenario {

@@ -205,6 +205,13 @@ std::vector<SectionSpec> build() {
     {.key = "run.checkpoint_every_s", .unit = "s", .kind = K::Number, .default_value = 120.0,
      .min = ge(0), .description = "wall-clock time between checkpoints (`runout run --resume` "
                                   "continues from the last); 0 = none"},
+    // Limits (docs/reliability.md): sized for a 24 GiB machine, checked before any work.
+    {.key = "run.max_particles", .kind = K::Integer, .default_value = std::int64_t{4'000'000},
+     .min = ge(1), .max = le(4'000'000'000.0),
+     .description = "largest particle count of one transect (or calibration sample), estimated "
+                    "from the soil body's area before packing; a larger one is refused. About "
+                    "2.7 kB of memory per particle were measured in `runout run`, so the default "
+                    "needs about 10 GiB"},
   }});
 
   s.push_back({"output", SectionSpec::Table, false, "what is written, and where", {
@@ -233,6 +240,12 @@ std::vector<SectionSpec> build() {
                                   "the maps record it (continuum tools use less: FLO-2D 0.3 m, "
                                   "r.avaflow 0.1 m; with 0.6-1.5 m disks a thinner 'flow' is "
                                   "a single grain)"},
+    {.key = "output.max_snapshot_bytes", .unit = "bytes", .kind = K::Integer,
+     .default_value = std::int64_t{4} << 30, .min = ge(1),
+     .description = "largest size of one transect's snapshots in run.h5 (snapshots x particles "
+                    "x 100 bytes), estimated before packing; a larger run is refused. They are "
+                    "held in memory too until written (52 bytes per particle and snapshot: "
+                    "2.2 GiB at the default)"},
     {.key = "output.moving_speed_m_s", .unit = "m/s", .kind = K::Number, .default_value = 0.1,
      .min = gt(0), .description = "a particle faster than this, and moved more than its "
                                   "diameter since the trigger, counts as flowing (flow height, "
@@ -304,6 +317,12 @@ std::vector<SectionSpec> build() {
      .path = true,
      .description = "observed extent and deposits (any OGR format) to validate the maps "
                     "against (`runout validate`)"},
+    {.key = "map.max_raster_cells", .kind = K::Integer, .default_value = std::int64_t{100'000'000},
+     .min = ge(1), .max = le(2'000'000'000.0),
+     .description = "largest number of cells of the hazard rasters (columns x rows at "
+                    "cell_size_m over the DEM), checked before any raster is made; a larger "
+                    "grid is refused. About 60 bytes of memory per cell were measured in "
+                    "`runout map`, so the default needs about 6 GB"},
     {.key = "map.impact_threshold_m", .unit = "m", .kind = K::Number, .default_value = 0.5,
      .min = gt(0),
      .description = "impact area (runout_extent.gpkg, runout length): max flow height >= this"},

@@ -1,4 +1,4 @@
-add_executable(runout_cli_tests test_lammps_data.cpp test_run_figures.cpp)
+add_executable(runout_cli_tests test_lammps_data.cpp test_limits.cpp test_run_figures.cpp)
 target_link_libraries(runout_cli_tests PRIVATE runout::app GTest::gtest_main)
 # test_run_figures.cpp runs the runout executable on a tiny scenario (tests/cli/data).
 add_dependencies(runout_cli_tests runout)
@@ -49,3 +49,10 @@ add_test(NAME cli.run_batch_with_a_failing_transect
                  ${CMAKE_CURRENT_BINARY_DIR}/run_batch)
 set_tests_properties(cli.run_batch_with_a_failing_transect PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "failure reported")
+# Sizes that would exhaust memory are refused before any work (app/limits.hpp): particles of
+# `run`, `prepare` and `calibrate`, snapshot bytes of `run`; the message names the option.
+add_test(NAME cli.limits_refused_up_front
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/limits)
+set_tests_properties(cli.limits_refused_up_front PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "accepted when raised")

@@ -217,6 +217,41 @@ TEST_F(MapCommand, MissingTransectIsNamedWithTheCommandThatMakesIt) {
   EXPECT_TRUE(tifs(path("out")).empty());  // nothing written
 }
 
+// A raster grid over map.max_raster_cells is refused before any envelope is read, any
+// transect is run or any raster is allocated (app/limits.hpp). 200 m / 1 mm = 200 000 cells
+// a side, 4e10 in all: the int columns of maps::Grid could not even hold the product, and the
+// rasters would need about 2.4 TB. "Before the work": the east envelopes are removed, so a
+// check that came after reading them would report the missing transect instead.
+TEST_F(MapCommand, RasterOverTheCellLimitIsRefusedBeforeAnyWork) {
+  std::ofstream(path("s.toml"), std::ios::app) << "cell_size_m = 0.001\n";  // into [map]
+  std::filesystem::remove(path("out") / "east" / "envelopes.csv");
+  std::string out, err;
+  EXPECT_NE(run_map(out, err), 0);
+  EXPECT_NE(err.find(path("s.toml").string()), std::string::npos) << err;
+  EXPECT_NE(err.find("map.cell_size_m = 0.001 m over the DEM"), std::string::npos) << err;
+  EXPECT_NE(err.find("(200 m x 200 m) gives 200 000 x 200 000 = 40 000 000 000 raster cells"),
+            std::string::npos) << err;
+  EXPECT_NE(err.find("map.max_raster_cells = 100 000 000"), std::string::npos) << err;
+  EXPECT_NE(err.find("raise map.max_raster_cells in"), std::string::npos) << err;
+  EXPECT_TRUE(tifs(path("out")).empty());
+  EXPECT_FALSE(std::filesystem::exists(path("out") / "map.json"));
+
+  // Raised above the count (and with the envelopes back), the same grid is checked no more:
+  // a coarser 4 m cell keeps the test fast, 50 x 50 cells under a limit of 2 500.
+  write_envelope("east", 0.5);
+  std::string text = slurp(path("s.toml"));
+  text.replace(text.find("cell_size_m = 0.001"), 19, "cell_size_m = 4.0\nmax_raster_cells = 2500");
+  std::ofstream(path("s.toml")) << text;
+  ASSERT_EQ(run_map(out, err), 0) << out << err;
+  EXPECT_TRUE(std::filesystem::exists(path("out") / "map.json"));
+  // One cell fewer allowed than the grid has: refused.
+  text.replace(text.find("max_raster_cells = 2500"), 23, "max_raster_cells = 2499");
+  std::ofstream(path("s.toml")) << text;
+  EXPECT_NE(run_map(out, err), 0);
+  EXPECT_NE(err.find("50 x 50 = 2 500 raster cells, more than map.max_raster_cells = 2 499"),
+            std::string::npos) << err;
+}
+
 TEST_F(MapCommand, BadEnvelopeFileIsNamedWithLineAndValue) {
   std::ofstream(path("out") / "west" / "envelopes.csv")
       << "# arrival_threshold_m = 0.5\n"
