@@ -1,5 +1,7 @@
 #include "app/output_files.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
@@ -23,11 +25,19 @@ void write_atomically(const std::filesystem::path& path,
       throw;
     }
     out.flush();
+    // close() too: it can report what flush() did not (a deferred write error).
+    if (out) out.close();
     if (!out) {
+      // iostreams keep no error code; errno still holds the failed write's reason when it
+      // is one of these (tests/cli/full_disk.sh: EFBIG), and is not trusted otherwise.
+      const int err = errno;
+      const bool known = err == ENOSPC || err == EFBIG || err == EDQUOT || err == EIO;
       out.close();
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path.string() + ": write failed (disk full?); nothing was written");
+      throw std::runtime_error(path.string() + ": write failed" +
+                               (known ? std::string(": ") + std::strerror(err) : std::string()) +
+                               " (disk full?); nothing was written");
     }
   }
   std::error_code ec;

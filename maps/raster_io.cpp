@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/gdal_errors.hpp"
 #include "maps/error.hpp"
 #include "maps/rasterise.hpp"
 
@@ -40,6 +41,7 @@ void set_metadata(GDALDataset& ds, const Metadata& md) {
 void write_cog(const std::filesystem::path& path, GDALDataset& src, const char* resampling) {
   GDALDriver* cog = GetGDALDriverManager()->GetDriverByName("COG");
   if (!cog) throw MapError(path.string() + ": this GDAL has no COG driver (GDAL >= 3.1 needed)");
+  const io::GdalFirstError first;  // the cause of a failed write, not its follow-ons
   io::write_via_temporary(path, [&](const std::string& tmp) {
     // DEFLATE with the predictor (YES: horizontal differencing for integers, floating-point
     // for Float32); overviews by the given resampling; statistics left to the reader.
@@ -50,10 +52,17 @@ void write_cog(const std::filesystem::path& path, GDALDataset& src, const char* 
     CPLErrorReset();
     GDALDatasetUniquePtr out(cog->CreateCopy(tmp.c_str(), &src, FALSE,
                                              const_cast<char**>(opts), nullptr, nullptr));
-    if (!out)
-      throw MapError(path.string() + ": GDAL COG driver could not write it: " +
-                     CPLGetLastErrorMsg());
+    if (!out) {
+      const std::string last = CPLGetLastErrorMsg();
+      throw MapError(path.string() + ": GDAL COG driver could not write it: " + last +
+                     first.note(last));
+    }
     out.reset();  // closes and flushes
+    // The COG driver can report a failed write (a full disk) and still return a dataset, and
+    // closing reports only through the error state: without this check a truncated raster
+    // was renamed as complete (tests/cli/full_disk.sh).
+    if (first.failed())
+      throw MapError(path.string() + ": GDAL COG driver could not write it: " + first.first());
     // Category names and the like that GeoTIFF cannot hold go to a PAM side file
     // (NAME.aux.xml); it is moved beside the final name before the raster itself appears.
     const std::filesystem::path aux_tmp = tmp + ".aux.xml";

@@ -144,7 +144,13 @@ void write_extent_gpkg(const std::filesystem::path& path, const HazardRasters& r
       f.SetGeometry(&ls);
       check(tl->CreateFeature(&f), path, "writing transect '" + transects[t].id + "'");
     }
+    // The GeoPackage's last transaction is committed when it closes, and GDAL reports a
+    // failure there (a full disk) only in its error state: unchecked, a GeoPackage missing its
+    // last writes would be renamed as complete.
+    CPLErrorReset();
     ds.reset();
+    if (CPLGetLastErrorType() >= CE_Failure)
+      throw MapError(path.string() + ": closing the GeoPackage failed: " + CPLGetLastErrorMsg());
   });
 }
 

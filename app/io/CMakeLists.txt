@@ -15,6 +15,7 @@ target_include_directories(runout_io_atomic PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(runout_io STATIC
   slope_data.cpp
   geopackage.cpp
+  hdf5_file.cpp
   hdf5_slope.cpp
   plot.cpp
   section_png.cpp

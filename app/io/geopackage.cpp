@@ -11,14 +11,17 @@
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
+#include "app/io/gdal_errors.hpp"
 
 namespace runout::io {
 
 namespace {
 
+// ": MSG" of GDAL's last error, and the first one of the write in progress if that differs.
 std::string last_gdal_error() {
   const char* m = CPLGetLastErrorMsg();
-  return m && *m ? std::string(": ") + m : std::string();
+  const std::string last = m && *m ? std::string(": ") + m : std::string();
+  return last + GdalFirstError::active_note(last);
 }
 
 GDALDriver& gpkg_driver(const std::filesystem::path& path) {
@@ -131,6 +134,7 @@ void write_walls_gpkg(const std::filesystem::path& path, const SlopeData& slope)
       "layer has no CRS (srs_id -1, undefined Cartesian). kind: terrain = ground, head "
       "scarp step, soil base and toe step; left_end / right_end = vertical walls closing the "
       "domain. wall_id = polyline index, as in walls.csv and slope.h5.";
+  const GdalFirstError first;  // the cause of a failed write (full disk), not its follow-ons
   write_via_temporary(path, [&](const std::string& tmp) {
     GDALDatasetUniquePtr ds = create_gpkg(path, tmp);
     OGRLayer& layer = create_layer(*ds, path, "walls", nullptr, description);
@@ -174,6 +178,7 @@ void write_transects_gpkg(const std::filesystem::path& path,
        "(CRS the stations were measured in), utm_zone (set when a geographic DEM was walked "
        "in that UTM zone).";
 
+  const GdalFirstError first;  // the cause of a failed write (full disk), not its follow-ons
   write_via_temporary(path, [&](const std::string& tmp) {
     GDALDatasetUniquePtr ds = create_gpkg(path, tmp);
     OGRLayer& layer = create_layer(*ds, path, "transects", &srs, d.str());

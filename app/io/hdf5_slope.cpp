@@ -6,6 +6,7 @@
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
+#include "app/io/hdf5_file.hpp"
 #include "app/io/hdf5_util.hpp"
 
 namespace runout::io {
@@ -44,9 +45,10 @@ void write_slope_h5(const std::filesystem::path& path, const SlopeData& s) {
   check_consistent(s, path.string());
   H5::Exception::dontPrint();
   const SlopeProvenance& p = s.provenance;
-  write_via_temporary(path, [&](const std::string& tmp) {
-    guard(path, "writing", [&] {
-      H5::H5File f(tmp, H5F_ACC_TRUNC);
+  // Built in memory and written by runout, not by HDF5: a full disk is then a reported error
+  // (app/io/hdf5_file.hpp).
+  write_h5_file(path, "writing", [&](H5::H5File& f) {
+    {
       put_string(f, "format", kSlopeFormat);
       put_scalar(f, "format_version", H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32,
                  std::int32_t{kSlopeFormatVersion});
@@ -109,9 +111,7 @@ void write_slope_h5(const std::filesystem::path& path, const SlopeData& s) {
                  "terrain wall is the body's base, not the ground)");
       put_dataset(gr, "x", s.ground_x, F64, D, "m", "vertex: horizontal station along the profile");
       put_dataset(gr, "y", s.ground_y, F64, D, "m", "vertex: ground elevation");
-      f.close();
-      return 0;
-    });
+    }
   });
 }
 

@@ -1,6 +1,7 @@
 #include "app/run/checkpoint.hpp"
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/hdf5_file.hpp"
 #include "app/io/hdf5_util.hpp"
 
 namespace runout::run {
@@ -60,9 +61,10 @@ class H5State final : public core::StateVisitor {
 void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader& h,
                       const std::function<void(core::StateVisitor&)>& visit) {
   H5::Exception::dontPrint();
-  io::write_via_temporary(path, [&](const std::string& tmp) {
-    io::h5::guard(path, "writing the checkpoint", [&] {
-      H5::H5File f(tmp, H5F_ACC_TRUNC);
+  // Built in memory and written by runout, not by HDF5: a full disk is then a reported error
+  // (app/io/hdf5_file.hpp).
+  io::write_h5_file(path, "writing the checkpoint", [&](H5::H5File& f) {
+    {
       io::h5::put_string(f, "format", kFormat);
       io::h5::put_string(f, "digest", h.digest);
       const std::vector<double> counters{static_cast<double>(h.step),
@@ -74,7 +76,7 @@ void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader&
       H5::Group g = f.createGroup("state");
       H5State st(g, path, false);
       visit(st);
-    });
+    }
   });
 }
 

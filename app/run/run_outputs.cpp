@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/hdf5_file.hpp"
 #include "app/io/hdf5_util.hpp"
 #include "app/output_files.hpp"
 #include "app/run/run_figures.hpp"
@@ -247,9 +248,10 @@ void write_run_h5(const TransectRun& r, const std::filesystem::path& path) {
   const auto F64 = H5::PredType::IEEE_F64LE;
   const auto D = H5::PredType::NATIVE_DOUBLE;
   H5::Exception::dontPrint();
-  io::write_via_temporary(path, [&](const std::string& tmp) {
-    io::h5::guard(path, "writing", [&] {
-      H5::H5File f(tmp, H5F_ACC_TRUNC);
+  // Built in memory and written by runout, not by HDF5: a full disk is then a reported error
+  // and no truncated run.h5 (app/io/hdf5_file.hpp, tests/cli/full_disk.sh).
+  io::write_h5_file(path, "writing", [&](H5::H5File& f) {
+    {
       io::h5::put_string(f, "format", "runout run");
       io::h5::put_string(f, "transect", r.id);
       io::h5::put_string(f, "coordinates", "x = station along the profile [m], y = elevation [m]");
@@ -312,7 +314,7 @@ void write_run_h5(const TransectRun& r, const std::filesystem::path& path) {
         dataset(g2, "grid_row", row, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "initial grid row");
         dataset(g2, "layer", layer, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "0 source, 1 erodible bed, 2 fixed base");
       }
-    });
+    }
   });
 }
 

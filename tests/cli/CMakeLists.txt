@@ -56,3 +56,17 @@ add_test(NAME cli.limits_refused_up_front
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/limits)
 set_tests_properties(cli.limits_refused_up_front PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "accepted when raised")
+# A full disk (imitated with ulimit -f, RLIMIT_FSIZE): clear error naming the file, non-zero
+# exit, no partial file under a final name and no temporary, for each kind of writer.
+add_test(NAME cli.full_disk_gives_a_clear_error_and_no_partial_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(cli.full_disk_gives_a_clear_error_and_no_partial_file PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "no partial files")
+# The same scenario run twice gives the same summary.json (wall times aside).
+add_test(NAME cli.run_twice_gives_identical_summary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_run.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_twice)
+set_tests_properties(cli.run_twice_gives_identical_summary PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "identical summary")
