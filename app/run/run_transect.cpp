@@ -60,9 +60,17 @@ constexpr std::uint64_t kQuietRecords = 5;
 
 std::string run_digest(const scenario::Scenario& sc, const std::string& transect_id) {
   nlohmann::json j = sc.resolved;
-  j.erase("output");  // where results go does not change them
-  if (j.contains("run")) j["run"].erase("threads");  // results do not depend on the thread count
+  // Options that do not change the numbers: where results go, limits, thread count (results
+  // do not depend on it), checkpoint interval, and the map (made from the runs afterwards).
+  // The other output options (records, stations, snapshots, thresholds) do change them.
+  if (j.contains("output")) {
+    j["output"].erase("directory");
+    j["output"].erase("max_snapshot_bytes");
+  }
+  if (j.contains("run")) j["run"].erase("threads");
   if (j.contains("run")) j["run"].erase("checkpoint_every_s");
+  if (j.contains("run")) j["run"].erase("max_particles");
+  j.erase("map");
   return fnv1a_hex(j.dump() + "#" + transect_id + "#runout 0.1.0#" + kSourceId);
 }
 
