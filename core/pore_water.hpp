@@ -54,6 +54,10 @@ struct PoreWater {
 
   double rho_w_kg_m3 = 1000.0;      ///< water density [kg/m^3]
   bool saturated_all = false;       ///< every particle is below the water table
+  /// With saturated_all: seepage only below the phreatic surface; particles above it (debris
+  /// that has run out over the ground) feel buoyancy but no seepage force, since the water in
+  /// a moving debris mass moves with it rather than through it down the slope.
+  bool seepage_below_surface_only = false;
   std::vector<double> surface_x_m;  ///< phreatic surface vertices, strictly increasing [m]
   std::vector<double> surface_y_m;  ///< phreatic surface heights [m]
   Seepage seepage = Seepage::SlopeParallel;

@@ -995,7 +995,9 @@ void Simulation::pore_pass() {
         // (a) buoyancy: -rho_w V g
         double bx = -rho_w * v * gx, by = -rho_w * v * gy;
         // (b) seepage
-        if (mode == PoreWater::Seepage::SlopeParallel) {
+        const bool seeps = !pw_.seepage_below_surface_only || p_.y[i] < ys;
+        if (!seeps) {
+        } else if (mode == PoreWater::Seepage::SlopeParallel) {
           // rho_w V_s (t.g) t: downhill along the segment, i = sin(theta) = |t.g|/|g|.
           const double tg = tx * gx + ty * gy;
           bx += rho_w * v * seep_scale * tg * tx;

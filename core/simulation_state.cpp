@@ -143,6 +143,7 @@ void Simulation::visit_state(StateVisitor& v) {
   v.scalar("pore.on", pore_);
   v.scalar("pore.rho_w", pw_.rho_w_kg_m3);
   v.scalar("pore.saturated_all", pw_.saturated_all);
+  v.scalar("pore.seepage_below_surface_only", pw_.seepage_below_surface_only);
   v.item("pore.surface_x", pw_.surface_x_m);
   v.item("pore.surface_y", pw_.surface_y_m);
   {

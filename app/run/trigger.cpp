@@ -25,8 +25,9 @@ TriggerDriver::TriggerDriver(const scenario::Trigger& trigger, const profiles::P
                                                  : std::string(", at once");
   switch (trigger_.kind) {
     case K::Saturation:
-      description_ = "saturation: every disk (slope and debris) under water: buoyancy rho_w g V and "
-                     "slope-parallel seepage i = sin(theta) of the ground above (core/pore_water.hpp)" +
+      description_ = std::string("saturation: every disk (slope and debris) under water: buoyancy rho_w g V, and "
+                     "slope-parallel seepage i = sin(theta) of the ground above (core/pore_water.hpp)") +
+                     (trigger_.seepage_in_debris ? " on every disk" : " below the pre-failure ground only") +
                      ramp + (trigger_.ramp_s > 0.0 ? " (the water table rises from the soil's base to the ground)" : "");
       break;
     case K::PhreaticRise:
@@ -67,6 +68,7 @@ void TriggerDriver::apply(core::Simulation& sim, double t_s) {
     // Saturated debris: once the table is at the ground, everything is under water, including
     // debris that runs out above the pre-failure ground.
     w.saturated_all = trigger_.kind == K::Saturation && f >= 1.0;
+    w.seepage_below_surface_only = !trigger_.seepage_in_debris;
     sim.set_pore_water(std::move(w));
   }
   applied_fraction_ = f;

@@ -228,8 +228,12 @@ Slope read_slope(const SectionValues& sv, Checker& c, const std::vector<std::str
 }
 
 Trigger read_trigger(const SectionValues& sv, Checker& c) {
-  Trigger t{trigger_of(sv.text("kind")), sv.number("phreatic_depth_m"),
-            sv.number("bond_strength_factor"), sv.number("ramp_s")};
+  Trigger t;
+  t.kind = trigger_of(sv.text("kind"));
+  t.phreatic_depth_m = sv.number("phreatic_depth_m");
+  t.bond_strength_factor = sv.number("bond_strength_factor");
+  t.seepage_in_debris = sv.boolean("seepage_in_debris");
+  t.ramp_s = sv.number("ramp_s");
   // A key of another trigger kind is most likely a mistaken kind: say so.
   if (sv.ok("kind")) {
     const std::string kind = sv.text("kind");

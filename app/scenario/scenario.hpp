@@ -100,6 +100,7 @@ struct Trigger {
   Kind kind = Kind::Saturation;
   double phreatic_depth_m = 0.0;
   double bond_strength_factor = 1.0;
+  bool seepage_in_debris = false;  ///< slope-parallel seepage also on debris above the ground
   double ramp_s = 0.0;
 };
 

@@ -175,6 +175,10 @@ std::vector<SectionSpec> build() {
      .description = "fraction of pb_coh and pb_ten left at the end of the trigger, for every "
                     "kind: with saturation or phreatic_rise, the strength that wetting takes "
                     "(loss of suction and cementation); 1 = none"},
+    {.key = "trigger.seepage_in_debris", .kind = K::Bool, .default_value = false,
+     .description = "saturation: slope-parallel seepage also on debris that has run out above the "
+                    "pre-failure ground (false: buoyancy only there, the water moving with the "
+                    "debris; below the ground, seepage as in the slope)"},
     {.key = "trigger.ramp_s", .unit = "s", .kind = K::Number, .default_value = 0.0, .min = ge(0),
      .description = "time over which the trigger is applied; 0 = at once"},
   }});
