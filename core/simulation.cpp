@@ -87,29 +87,35 @@ double stable_time_step(const Particles& p, const Walls& w, const MaterialTable&
   std::vector<double> kn_max(nm, 0.0), ks_max(nm, 0.0), kroll_max(nm, 0.0);
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = 0; b < nm; ++b) {
-      if (!used[b] && !wall_used[b]) continue;
       const PairParams& pp = mat.pair(a, b);
-      double kn = 0.0, ks = 0.0;
-      if (law == ContactLaw::Linear) {
-        // kn = 2 E* min(R1,R2)/(R1+R2) <= E* between disks; 2 E* against a wall (L = R).
-        const double factor = wall_used[b] ? 2.0 : 1.0;
-        kn = factor * pp.emod;
-        ks = kn * pp.inv_kratio;
-      } else {
-        kn = pp.kn;
-        ks = pp.kt;
+      // Material b may be used by particles and by walls alike: each kind of contact is
+      // bounded on its own (a wall contact is stiffer, but only a disk-disk contact carries
+      // a bond). Bounding both by the wall case alone dropped the bond, so a wall of the
+      // bonding material made the limit too large (a bonded lattice with pb_emod = 10 emod
+      // blew up at 0.9x the stated limit: HardCases.BondedLatticeStableAtNineTenthsWithWall).
+      for (const bool wall : {false, true}) {
+        if (wall ? !wall_used[b] : !used[b]) continue;
+        double kn = 0.0, ks = 0.0;
+        if (law == ContactLaw::Linear) {
+          // kn = 2 E* min(R1,R2)/(R1+R2) <= E* between disks; 2 E* against a wall (L = R).
+          kn = (wall ? 2.0 : 1.0) * pp.emod;
+          ks = kn * pp.inv_kratio;
+        } else {
+          kn = pp.kn;
+          ks = pp.kt;
+        }
+        // A parallel bond adds kn_bar A_bar = pb_emod 2 min(R1,R2)/(R1+R2) <= pb_emod in
+        // parallel with the contact, and kn_bar I_bar <= pb_emod R^2/3 in rotation.
+        if (pp.pb_emod > 0.0 && !wall) {
+          kn += pp.pb_emod;
+          ks += pp.pb_emod * pp.pb_inv_kratio;
+          kroll_max[a] = std::max(kroll_max[a], pp.pb_emod / 3.0);
+        }
+        kn_max[a] = std::max(kn_max[a], kn);
+        ks_max[a] = std::max(ks_max[a], ks);
+        if (pp.rr_fric > 0.0)
+          kroll_max[a] = std::max(kroll_max[a], law == ContactLaw::Linear ? ks : pp.kroll);
       }
-      // A parallel bond adds kn_bar A_bar = pb_emod 2 min(R1,R2)/(R1+R2) <= pb_emod in
-      // parallel with the contact, and kn_bar I_bar <= pb_emod R^2/3 in rotation.
-      if (pp.pb_emod > 0.0 && !wall_used[b]) {
-        kn += pp.pb_emod;
-        ks += pp.pb_emod * pp.pb_inv_kratio;
-        kroll_max[a] = std::max(kroll_max[a], pp.pb_emod / 3.0);
-      }
-      kn_max[a] = std::max(kn_max[a], kn);
-      ks_max[a] = std::max(ks_max[a], ks);
-      if (pp.rr_fric > 0.0)
-        kroll_max[a] = std::max(kroll_max[a], law == ContactLaw::Linear ? ks : pp.kroll);
     }
   constexpr double kContacts = 6.0;
   double dt = std::numeric_limits<double>::infinity();
