@@ -9,6 +9,7 @@ add_executable(runout_core_tests
   test_state.cpp
   test_attraction.cpp
   test_pore_water.cpp
+  test_hard_cases.cpp
 )
 target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
 gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60

@@ -1,0 +1,580 @@
+// Hard cases for the kernel (issue 7): scenes where an explicit DEM solver is most likely to
+// blow up, leak particles through walls, creep or fail to stop. Each test asserts the
+// invariants that apply: no NaN/inf, energy never grows without work (the ledger of
+// core/energy.hpp closes), no particle outside the domain or under the terrain, overlap
+// bounded. Overlaps and wall sides are computed here by brute force over all pairs and all
+// wall segments, independently of the kernel's neighbour and wall lists.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/contact_bond.hpp"
+#include "core/error.hpp"
+#include "tests/core/scene.hpp"
+
+using namespace runout::test;
+
+namespace {
+
+constexpr double kG = 9.81;
+
+// The field-scale soil of the Malin scenarios (paper Table 3: density 1570 kg/m^3,
+// fric 0.3, dp_nratio 0.2, emod 20 MPa), the scale at which the tool runs.
+Material field_material(double dp_sratio = 0.0) {
+  Material m = linear_material(20e6, 0.3, 0.0, 1570.0);
+  m.dp_nratio = 0.2;
+  m.dp_sratio = dp_sratio;
+  return m;
+}
+
+// splitmix64: reproducible uniform numbers in [0, 1) on every platform.
+struct Uniform {
+  std::uint64_t state;
+  double operator()() {
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+};
+
+bool state_finite(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) &&
+          std::isfinite(p.vy[i]) && std::isfinite(p.omega[i])))
+      return false;
+  return true;
+}
+
+// Largest particle-particle overlap divided by the smaller radius [-], over all pairs.
+double max_pair_overlap_ratio(const Particles& p) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double ov = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+      worst = std::max(worst, ov / std::min(p.radius[i], p.radius[j]));
+    }
+  return worst;
+}
+
+// Distance from (x, y) to the segment that starts at vertex k [m].
+double segment_distance(const Walls& w, std::int32_t k, double x, double y) {
+  const double ax = w.vx[k], ay = w.vy[k], ex = w.vx[k + 1] - ax, ey = w.vy[k + 1] - ay;
+  const double t = std::clamp(((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+  return std::hypot(ax + t * ex - x, ay + t * ey - y);
+}
+
+// Largest particle-wall overlap divided by the particle's radius [-], over all segments
+// (their end points included).
+double max_wall_overlap_ratio(const Particles& p, const Walls& w) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::int32_t k = 0; k + 1 < static_cast<std::int32_t>(w.vertex_count()); ++k) {
+      if (!w.has_segment(k)) continue;
+      worst = std::max(worst, 1.0 - segment_distance(w, k, p.x[i], p.y[i]) / p.radius[i]);
+    }
+  return worst;
+}
+
+// Signed distance of (x, y) from the line through the segment that starts at vertex k,
+// positive on its left (looking from vertex k to k+1) [m]; t is the projection parameter.
+double side_of(const Walls& w, std::int32_t k, double x, double y, double* t = nullptr) {
+  const double ax = w.vx[k], ay = w.vy[k], ex = w.vx[k + 1] - ax, ey = w.vy[k + 1] - ay;
+  const double len = std::hypot(ex, ey);
+  if (t) *t = ((x - ax) * ex + (y - ay) * ey) / (len * len);
+  return (ex * (y - ay) - ey * (x - ax)) / len;
+}
+
+// Kinetic + potential + strain + attraction: what the ledger does not count as lost [J].
+double mechanical(const Energy& e) {
+  return e.kinetic() + e.potential + e.strain + e.potential_attraction;
+}
+
+// Value of particle id k's field (the kernel re-orders particles).
+std::size_t index_of(const Simulation& sim, std::uint32_t id) {
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.id[i] == id) return i;
+  return p.size();
+}
+
+// Runs until the kinetic energy falls below ke_rest [J] or t_max [s] passes, checking every
+// `every` steps that the state is finite; returns the time it came to rest (inf if not).
+double run_to_rest(Simulation& sim, double ke_rest, double t_max, int every = 100) {
+  while (sim.time() < t_max) {
+    sim.run(static_cast<std::uint64_t>(every));
+    if (!state_finite(sim)) return std::numeric_limits<double>::quiet_NaN();
+    if (sim.energy().kinetic() < ke_rest) return sim.time();
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Time step at 0.9x the stable limit, and one above it.
+
+// A bonded block (pb_emod = 10 emod: the bonds, not the contacts, set the limit) resting on
+// a floor of the same material, with loose disks with rolling resistance dropping onto it,
+// run at 0.9x the stated limit without any damping. The stated limit must hold whatever the
+// walls are made of, so the scene is run with the floor of the bonding material.
+// - No NaN, and the bonds hold (their strength is far above any stress here).
+// - Energy does not grow: the total of the ledger oscillates (velocity Verlet's energy error
+//   is bounded, not secular) but its peak over the second half of the run must not exceed
+//   the peak over the first half by more than 1 % of the initial kinetic + released
+//   potential energy; an instability grows exponentially and fails this at once.
+// - Overlap bounded by the impact of the worst fall: a disk of radius r dropping from y0 hits
+//   at most at v = sqrt(2 g (y0 - r)); against a block disk of radius R the contact has
+//   kn = 2 emod r/(r + R) and m_eff <= m = rho pi r^2, so 0.5 kn d^2 <= 0.5 m v^2 gives
+//   d/r <= v sqrt(rho pi (r + R)/(2 emod r)) (a floor contact, kn = 2 emod, is stiffer).
+//   +5 % for the velocity Verlet overshoot of the discrete oscillator at this step.
+TEST(HardCases, BondedLatticeStableAtNineTenthsWithWall) {
+  Material m = field_material();
+  m.dp_nratio = 0.0;  // no dissipation but friction and rolling slip
+  m.rr_fric = 0.1;
+  m.pb_emod = 10.0 * m.emod;
+  m.pb_ten = 1e12;
+  m.pb_coh = 1e12;
+  const double R = 0.5, gap = 1e-3;
+  Particles p;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 6; ++i) p.add(i * (2 * R + gap), R + 1e-4 + j * (2 * R + gap), R, m.density);
+  Uniform u{7};
+  double overlap_bound = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const double r = 0.3 + 0.2 * u(), y0 = 3 * (2 * R + gap) + R + 1.0 + 0.3 * u();
+    p.add(0.3 + i * 1.1, y0, r, m.density);
+    p.omega.back() = 2.0 * (u() - 0.5);
+    const double v = std::sqrt(2.0 * kG * (y0 - r));
+    overlap_bound = std::max(overlap_bound, 1.05 * v * std::sqrt(m.density * kPi * (r + R) / (2.0 * m.emod * r)));
+  }
+  Walls w;
+  w.add_polyline({-3.0, -3.0, 9.0, 9.0}, {6.0, 0.0, 0.0, 6.0});  // floor and side walls, material 0
+  Settings probe;
+  probe.skin = 0.05;
+  const MaterialTable mats = table_of(m);
+  const double limit = Simulation(p, w, mats, probe).stable_dt();
+  // The limit a wall adds to cannot be above the one without it (more contacts, stiffer).
+  EXPECT_LE(limit, stable_time_step(p, Walls{}, mats, ContactLaw::Linear));
+  Settings s = probe;
+  s.dt = 0.9 * limit;
+  Simulation sim(p, w, mats, s);
+  ASSERT_EQ(sim.install_bonds(0.01), 27u);  // 3 x 5 horizontal + 2 x 6 vertical
+  const Energy e0 = sim.energy();
+  const double scale = e0.kinetic() + 5 * disk_mass(m.density, 0.5) * kG * 2.0;
+  double peak_first = -1e300, peak_second = -1e300, worst_overlap = 0.0;
+  const int chunks = 60;
+  for (int c = 0; c < chunks; ++c) {
+    sim.run(100);
+    ASSERT_TRUE(state_finite(sim)) << "step " << sim.stats().steps;
+    const double b = sim.energy().balance() - e0.balance();
+    (c < chunks / 2 ? peak_first : peak_second) = std::max(c < chunks / 2 ? peak_first : peak_second, b);
+    worst_overlap = std::max({worst_overlap, max_pair_overlap_ratio(sim.particles()),
+                              max_wall_overlap_ratio(sim.particles(), sim.walls())});
+  }
+  EXPECT_EQ(sim.bond_breaks().size(), 0u);
+  EXPECT_LT(peak_second - peak_first, 0.01 * scale);
+  EXPECT_LT(std::abs(peak_second), 0.05 * scale) << "ledger: Verlet oscillation only";
+  EXPECT_LT(worst_overlap, overlap_bound);
+  std::printf("[ measured ] limit %.4g s, ledger peaks %.3g / %.3g of scale, overlap %.4f r (bound %.4f)\n",
+              limit, peak_first / scale, peak_second / scale, worst_overlap, overlap_bound);
+}
+
+// A user time step just above the limit (1 % above) is refused, and the message states the
+// limit as the kernel computes it (%.6g) and what to use instead.
+TEST(HardCases, TimeStepAboveTheLimitIsRefusedWithTheLimit) {
+  Material m = field_material();
+  m.pb_emod = 10.0 * m.emod;
+  Particles p;
+  p.add(0.0, 0.6, 0.5, m.density);
+  p.add(1.001, 0.6, 0.5, m.density);
+  Walls w;
+  w.add_segment(-5.0, 0.0, 5.0, 0.0);
+  const MaterialTable mats = table_of(m);
+  const double limit = stable_time_step(p, w, mats, ContactLaw::Linear);
+  char stated[32];
+  std::snprintf(stated, sizeof stated, "%.6g", limit);
+  Settings s;
+  s.dt = 1.01 * limit;
+  try {
+    Simulation sim(p, w, mats, s);
+    FAIL() << "dt = 1.01 x the limit was accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("above the stable limit " + std::string(stated) + " s"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("use dt <= " + std::string(stated) + " s"), std::string::npos) << msg;
+  }
+  s.dt = limit;  // the limit itself is allowed
+  EXPECT_NO_THROW(Simulation(p, w, mats, s));
+}
+
+// ---------------------------------------------------------------------------------------
+// 10:1 particle size ratio.
+
+// Three rows of small disks (r = 0.045-0.05 m) on the floor of a 3 m box, three large disks
+// (R = 0.45-0.5 m) released 1 cm above them, and a row of small disks poured from 1 m above
+// those, which percolates into the gaps between the large ones. The small disks set the time
+// step (100 x lighter); the large ones set the cell size, so each small disk has many listed
+// neighbours.
+// - No NaN; every disk inside the box (centre more than 0.85 radii from each wall).
+// - Overlap bounded relative to the small radius, 25 %. Estimates (linear law, kn = 2 emod
+//   r/(r + R) = 3.6 MN/m for a small-large pair, m = 1.1-1.2 t for a large disk):
+//   static, one large disk on one small one: m g/kn = 6 % of r; a large disk landing at
+//   v = sqrt(2 g 0.01 m) = 0.44 m/s on a small disk lying on others, the two contacts of the
+//   small disk in series (kn/2): each takes v sqrt(2 m/kn)/2 = 11 % of r; a poured small disk
+//   hitting a large one at sqrt(2 g 1.5 m) = 5.4 m/s: v sqrt(rho pi (r + R)/(2 emod r)) = 18 %.
+//   A small disk pushed through a large one (what this guards against) shows 100 %.
+// - Comes to rest (kinetic energy below 1e-6 of the potential energy released) within 10 s.
+// - The ledger closes within 2 % of the dissipated energy at the default step (0.5 x the
+//   limit), and its gap halves (ratio 1.6-2.4) at 0.25 x the limit: it is the dashpots'
+//   first-order error (measured 1.2 % and 0.6 %; 0.3 % at 0.125 x), not a leak. Stiff
+//   contacts of light disks are where that error is largest; Energy.BalanceClosesInDamped-
+//   Collapse asks 1 % at 0.2 x the limit.
+// Not bounded by r: a large disk that strikes a small one lying on another large disk at
+// v squeezes it by v sqrt(2 m/kn)/2 per contact, a whole small radius from v = 4 m/s at this
+// stiffness (seen when this scene dropped large disks 1.4 m onto small ones: 98 % of r).
+// That is the linear law with kn proportional to the smaller radius, as in PFC, not a fault
+// of the integrator: the step stayed stable and the ledger closed.
+namespace {
+struct SettleResult {
+  bool finite = true;
+  int escaped = 0;           // disk-steps with a centre closer than 0.85 radii to a wall
+  double t_rest = std::numeric_limits<double>::infinity();  // [s]
+  double worst_small = 0.0;  // largest overlap of a pair with a small disk / small radius
+  double worst_wall = 0.0;   // largest wall overlap / radius
+  double ledger = 0.0;       // (balance - initial balance) / dissipated [-]
+  std::uint64_t steps = 0;
+};
+
+SettleResult settle_size_ratio(double dt_safety) {
+  Material m = field_material(0.2);
+  Particles p;
+  Uniform u{11};
+  const double W = 3.0;
+  for (int j = 0; j < 3; ++j)  // hexagonal rows, 0.1 m apart, 0.0875 m between rows
+    for (int i = 0; i < 30 - j % 2; ++i)
+      p.add(0.05 + 0.1 * i + 0.05 * (j % 2), 0.051 + 0.0875 * j, 0.045 + 0.005 * u(), m.density);
+  const double top_small = 0.051 + 0.0875 * 2 + 0.05;
+  for (int i = 0; i < 3; ++i) {
+    const double R = 0.45 + 0.05 * u();
+    p.add(0.5 + 1.0 * i, top_small + 0.01 + R, R, m.density);
+  }
+  for (int i = 0; i < 30; ++i)
+    p.add(0.05 + 0.1 * i, top_small + 2.05, 0.045 + 0.005 * u(), m.density);
+  Walls w;
+  w.add_polyline({0.0, 0.0, W, W}, {12.0, 0.0, 0.0, 12.0});
+  Settings s;
+  s.dt_safety = dt_safety;
+  Simulation sim(p, w, table_of(m), s);
+  const Energy e0 = sim.energy();
+  SettleResult res;
+  while (sim.time() < 10.0) {
+    sim.run(200);
+    if (!(res.finite = state_finite(sim))) return res;
+    const Particles& q = sim.particles();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      for (std::size_t j = i + 1; j < q.size(); ++j) {
+        const double rmin = std::min(q.radius[i], q.radius[j]);
+        if (rmin > 0.1) continue;  // pairs with a small disk
+        const double ov = q.radius[i] + q.radius[j] - std::hypot(q.x[j] - q.x[i], q.y[j] - q.y[i]);
+        res.worst_small = std::max(res.worst_small, ov / rmin);
+      }
+      const double r = q.radius[i];
+      res.escaped += q.x[i] < 0.85 * r || q.x[i] > W - 0.85 * r || q.y[i] < 0.85 * r;
+    }
+    res.worst_wall = std::max(res.worst_wall, max_wall_overlap_ratio(q, sim.walls()));
+    const double released = e0.potential - sim.energy().potential;
+    if (sim.time() > 1.0 && sim.energy().kinetic() < 1e-6 * released) {
+      res.t_rest = sim.time();
+      break;
+    }
+  }
+  const Energy e = sim.energy();
+  res.ledger = (e.balance() - e0.balance()) / e.dissipated();
+  res.steps = sim.stats().steps;
+  return res;
+}
+}  // namespace
+
+TEST(HardCases, TenToOneSizeRatioSettles) {
+  const SettleResult a = settle_size_ratio(0.5);  // the default step
+  ASSERT_TRUE(a.finite);
+  EXPECT_EQ(a.escaped, 0);
+  EXPECT_LT(a.t_rest, 10.0);
+  EXPECT_LT(a.worst_small, 0.25);
+  EXPECT_LT(a.worst_wall, 0.25);
+  EXPECT_GT(a.ledger, -0.02);
+  EXPECT_LT(a.ledger, 0.02);
+  // The ledger's gap is the first-order error of the dashpots evaluated at the half-step
+  // velocity (docs/kernel.md, time integration): it must halve with the step.
+  const SettleResult b = settle_size_ratio(0.25);
+  ASSERT_TRUE(b.finite);
+  EXPECT_EQ(b.escaped, 0);
+  EXPECT_LT(b.worst_small, 0.25);
+  EXPECT_GT(a.ledger / b.ledger, 1.6);
+  EXPECT_LT(a.ledger / b.ledger, 2.4);
+  std::printf("[ measured ] rest at %.2f s (%llu steps), overlap small %.4f r, wall %.4f r, "
+              "ledger %.2e / %.2e of dissipated at 0.5 / 0.25 of the limit\n",
+              a.t_rest, static_cast<unsigned long long>(a.steps), a.worst_small, a.worst_wall,
+              a.ledger, b.ledger);
+}
+
+// ---------------------------------------------------------------------------------------
+// Very stiff against very soft materials (emod 1e9 Pa against 1e6 Pa).
+
+namespace {
+Material with_emod(double emod, double fric) {
+  Material m = field_material(0.2);
+  m.emod = emod;
+  m.fric = fric;
+  return m;
+}
+}  // namespace
+
+// A column of 8 equal disks, soft and stiff in turn (soft at the bottom), in a frictionless
+// channel 2 mm wider than a diameter, settled under gravity with local damping. Every
+// contact is then a soft-stiff pair: the series springs of the material table give
+// E* = 2 E1 E2/(E1 + E2) = 2.0 MPa and kn = E* (equal radii), against a floor of 1e9 Pa
+// kn = 2 E* (L = R). Each overlap must equal the weight above it over kn: within 1e-3
+// relative (the residual motion after settling, and the channel's 1 mm play, which tilts a
+// contact normal by at most 2e-3 rad: 2e-6 in cos). The stiff pairs set the time step, a
+// thousand times stiffer than the contacts that carry the load; stable, no NaN.
+TEST(HardCases, StiffOnSoftColumnCarriesItsWeight) {
+  MaterialTable mats;
+  const std::uint16_t stiff = mats.add(with_emod(1e9, 0.3));
+  const std::uint16_t soft = mats.add(with_emod(1e6, 0.3));
+  const std::uint16_t wall = mats.add(with_emod(1e9, 0.0));
+  const double r = 0.5, rho = 1570.0, play = 1e-3;
+  const int n = 8;
+  Particles p;
+  for (int k = 0; k < n; ++k) p.add(0.0, r + k * (2.0 * r + 1e-3), r, rho, k % 2 ? stiff : soft);
+  Walls w;
+  w.add_polyline({-r - play, -r - play, r + play, r + play}, {20.0, 0.0, 0.0, 20.0}, wall);
+  Settings s;
+  s.local_damping = 0.7;
+  Simulation sim(p, w, mats, s);
+  const double e_pair = mats.pair(stiff, soft).emod;
+  ASSERT_NEAR(e_pair, 2.0 * 1e9 * 1e6 / (1e9 + 1e6), 1e-6 * e_pair);
+  // The limit is the stiff disks' against the stiff floor: sqrt(m / (6 x 2 x 1e9 Pa)).
+  EXPECT_NEAR(sim.stable_dt(), std::sqrt(disk_mass(rho, r) / (12.0 * 1e9)), 1e-9);
+  sim.run(60000);  // the column's slowest mode has a period of ~0.6 s; 60000 steps = 9.7 s
+  ASSERT_TRUE(state_finite(sim));
+  std::vector<double> y(n);
+  for (int k = 0; k < n; ++k) y[k] = sim.particles().y[index_of(sim, static_cast<std::uint32_t>(k))];
+  const double weight = disk_mass(rho, r) * kG;
+  const double floor_kn = 2.0 * mats.pair(soft, wall).emod;
+  const double floor_expected = n * weight / floor_kn;
+  EXPECT_NEAR(r - y[0], floor_expected, 1e-3 * floor_expected);
+  double worst = 0.0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const double overlap = 2.0 * r - (y[k + 1] - y[k]);
+    const double expected = (n - 1 - k) * weight / e_pair;  // kn = E* for equal radii
+    EXPECT_NEAR(overlap, expected, 1e-3 * expected) << "contact " << k;
+    worst = std::max(worst, std::abs(overlap / expected - 1.0));
+  }
+  EXPECT_LT(sim.energy().kinetic(), 1e-9 * weight * r);
+  std::printf("[ measured ] bottom pair overlap %.4f r, worst relative error %.2e\n",
+              (2.0 * r - (y[1] - y[0])) / r, worst);
+}
+
+// Stiff disks (1e9 Pa) released 0.2 m above a bed of soft ones (1e6 Pa) in a box, both
+// polydisperse (r = 0.4-0.5 m), settle with friction and dashpots.
+// - No NaN, nobody outside the box or under its floor.
+// - Overlap bounded: 25 % of the smaller radius. Estimates: a stiff disk landing at
+//   v = sqrt(2 g 0.2 m) = 2 m/s on a soft disk that rests on another soft one: the two
+//   contacts in series (2 MN/m and 1 MN/m, 0.67 MN/m) take v sqrt(m/k) = 8.5 cm together,
+//   17 % of r; at rest a soft-soft contact under three disks' weight: 3 x 12 kN / 1 MN/m =
+//   7 % of r.
+// - Comes to rest within 20 s; the ledger closes within 2 % of the dissipated energy (the
+//   dashpots' first-order error, see HardCases.TenToOneSizeRatioSettles).
+TEST(HardCases, StiffDisksSettleIntoSoftBed) {
+  MaterialTable mats;
+  const std::uint16_t stiff = mats.add(with_emod(1e9, 0.3));
+  const std::uint16_t soft = mats.add(with_emod(1e6, 0.3));
+  Particles p;
+  Uniform u{5};
+  const double W = 4.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 4 - j; ++i) p.add(0.5 + i + 0.5 * j, 0.501 + 0.9 * j, 0.4 + 0.1 * u(), 1570.0, soft);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 4 - j; ++i)
+      p.add(0.5 + i + 0.5 * j, 0.501 + 1.8 + 0.2 + 1.0 * j, 0.4 + 0.1 * u(), 1570.0, stiff);
+  Walls w;
+  w.add_polyline({0.0, 0.0, W, W}, {10.0, 0.0, 0.0, 10.0}, stiff);
+  Simulation sim(p, w, mats, Settings{});
+  const Energy e0 = sim.energy();
+  double worst = 0.0;
+  int outside = 0;
+  double t_rest = std::numeric_limits<double>::infinity();
+  while (sim.time() < 20.0) {
+    sim.run(500);
+    ASSERT_TRUE(state_finite(sim)) << "t = " << sim.time();
+    const Particles& q = sim.particles();
+    worst = std::max({worst, max_pair_overlap_ratio(q), max_wall_overlap_ratio(q, sim.walls())});
+    for (std::size_t i = 0; i < q.size(); ++i)
+      outside += q.x[i] < 0.75 * q.radius[i] || q.x[i] > W - 0.75 * q.radius[i] || q.y[i] < 0.75 * q.radius[i];
+    if (sim.time() > 1.0 && sim.energy().kinetic() < 1e-6 * (e0.potential - sim.energy().potential)) {
+      t_rest = sim.time();
+      break;
+    }
+  }
+  const Energy e = sim.energy();
+  EXPECT_EQ(outside, 0);
+  EXPECT_LT(worst, 0.25);
+  EXPECT_LT(t_rest, 20.0);
+  ASSERT_GT(e.dissipated(), 0.0);
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), 0.02 * e.dissipated());
+  std::printf("[ measured ] rest at %.2f s (%llu steps), overlap %.4f r, ledger %.2e of dissipated\n",
+              t_rest, static_cast<unsigned long long>(sim.stats().steps), worst,
+              (e.balance() - e0.balance()) / e.dissipated());
+}
+
+// ---------------------------------------------------------------------------------------
+// A fast particle against a thin wall.
+
+namespace {
+struct StrikeResult {
+  bool finite = true;
+  bool crossed = false;     // the centre reached the other side of the segment
+  double worst_overlap = 0.0;  // [m]
+  double vx = 0.0, vy = 0.0;   // velocity after the strike [m/s]
+  double side_after = 0.0;     // signed distance from the segment's line at the end [m]
+  double ke0 = 0.0, ke_end = 0.0;  // kinetic energy at the start and the end [J]
+  double gap = 0.0;            // ledger: balance - initial balance [J]
+  double dissipated = 0.0;     // [J]
+  double dt = 0.0;             // [s]
+};
+
+// A disk of radius r (field material) starts at (x0, y0) with velocity (vx, vy), without
+// gravity, and meets the single segment (ax, ay)-(bx, by). Runs for `duration` [s] and
+// checks every step that, while the centre projects onto the segment (0 <= t <= 1), it stays
+// on its starting side of the line.
+StrikeResult strike(double x0, double y0, double vx, double vy, double ax, double ay, double bx,
+                    double by, double dt_fraction, double duration) {
+  const double r = 0.5;
+  Material m = field_material();
+  Particles p;
+  p.add(x0, y0, r, m.density);
+  p.vx[0] = vx;
+  p.vy[0] = vy;
+  Walls w;
+  w.add_segment(ax, ay, bx, by);
+  Settings s;
+  s.gravity_y = 0.0;
+  s.dt_safety = dt_fraction;
+  Simulation sim(p, w, table_of(m), s);
+  const double e0 = sim.energy().balance(), ke0 = sim.energy().kinetic();
+  const double side0 = side_of(w, 0, x0, y0);
+  StrikeResult res;
+  while (sim.time() < duration) {
+    sim.step();
+    const Particles& q = sim.particles();
+    if (!(res.finite = state_finite(sim))) return res;
+    double t = 0.0;
+    const double side = side_of(sim.walls(), 0, q.x[0], q.y[0], &t);
+    if (t >= 0.0 && t <= 1.0 && side * side0 <= 0.0) res.crossed = true;
+    res.worst_overlap = std::max(res.worst_overlap, r - segment_distance(sim.walls(), 0, q.x[0], q.y[0]));
+  }
+  const Particles& q = sim.particles();
+  res.vx = q.vx[0];
+  res.vy = q.vy[0];
+  res.side_after = side_of(sim.walls(), 0, q.x[0], q.y[0]) * (side0 > 0.0 ? 1.0 : -1.0);
+  const Energy e = sim.energy();
+  res.ke0 = ke0;
+  res.ke_end = e.kinetic();
+  res.gap = e.balance() - e0;
+  res.dissipated = e.dissipated();
+  res.dt = sim.dt();
+  return res;
+}
+}  // namespace
+
+// A disk of the field material (r = 0.5 m) at 50 m/s strikes a wall segment, a line of
+// zero thickness, head on and at 5 and 10 degrees, from either side, at 0.5 and 0.9 of the
+// stable step (up to 0.11 r travelled per step); and head on against a fin shorter than the
+// disk, across its middle and at its tip.
+// - Never passes through: while its centre projects onto the segment it stays on its
+//   starting side, and it ends on that side, moving away.
+// - Overlap bounded by the normal impact: 0.5 kn d^2 = 0.5 m vn^2 with kn = 2 emod (a wall,
+//   L = R), so d <= vn sqrt(m/kn): 0.55 r head on, 0.048 r at 5 deg. +3 % for the step:
+//   velocity Verlet overshoots a linear spring by 1/sqrt(1 - (w dt/2)^2) - 1 = 1.7 % at 0.9
+//   of the limit (w dt = 0.37). And at least 85 % of the damped oscillator's peak
+//   exp(-z atan(sqrt(1 - z^2)/z)/sqrt(1 - z^2)) vn/w = 0.76 vn/w (z = 0.2): the spring
+//   stopped it (measured 0.74 vn/w at 0.5 and 0.70 vn/w at 0.9 of the limit, the discrete
+//   dashpot acting earlier at the larger step).
+//   This is the penalty method's guarantee: the centre stays out while vn < r sqrt(kn/m),
+//   90 m/s for this material (independent of r). Beyond that the disk would pass.
+// - Energy does not grow: the kinetic energy at the end is below the start. The ledger
+//   closes within 1.5 z w dt of the dissipated energy: the dashpot evaluated at the
+//   half-step velocity books a first-order excess of z w dt (measured 4.1 % of the dissipated
+//   energy at 0.5 and 7.5 % at 0.9 of the limit, head on, with z w dt = 4.1 % and 7.3 %).
+TEST(HardCases, FastParticleNeverPassesThroughAThinWall) {
+  const double r = 0.5, v = 50.0;
+  const Material m = field_material();
+  const double mass = disk_mass(m.density, r), kn = 2.0 * m.emod, z = m.dp_nratio;
+  const double d_unit = std::sqrt(mass / kn);  // peak overlap per unit normal speed, undamped
+  const double damped = std::exp(-z * std::atan(std::sqrt(1 - z * z) / z) / std::sqrt(1 - z * z));
+  const double omega = std::sqrt(kn / mass);
+  auto energy_ok = [&](const StrikeResult& s) {
+    EXPECT_LT(s.ke_end, s.ke0);
+    EXPECT_LT(std::abs(s.gap), 1.5 * z * omega * s.dt * s.dissipated)
+        << "gap " << s.gap / s.dissipated << " of the dissipated energy";
+  };
+  for (double frac : {0.5, 0.9}) {
+    for (double side : {1.0, -1.0}) {
+      // Head on against a 10 m vertical segment at x = 0, from the left (side 1) or right.
+      {
+        const StrikeResult h = strike(-side * 2.0, 0.3, side * v, 0.0, 0.0, -5.0, 0.0, 5.0, frac, 0.1);
+        ASSERT_TRUE(h.finite);
+        EXPECT_FALSE(h.crossed) << "head on, dt " << frac << ", side " << side;
+        EXPECT_GT(h.side_after, r);
+        EXPECT_LT(h.vx * side, 0.0) << "bounces back";
+        EXPECT_LT(h.worst_overlap, 1.03 * v * d_unit);
+        EXPECT_GT(h.worst_overlap, 0.85 * damped * v * d_unit);
+        energy_ok(h);
+        if (side > 0)
+          std::printf("[ measured ] head on dt %.1f: overlap %.4f r (%.3f vn/w), ledger %.2e of dissipated\n",
+                      frac, h.worst_overlap / r, h.worst_overlap / (v * d_unit), h.gap / h.dissipated);
+      }
+      // Head on against a fin 0.2 m long (shorter than the disk) across its middle, where the
+      // segment carries the contact (bounces back), and 0.35 m off it, where its end vertex
+      // does (deflected over the tip). Never through the fin.
+      for (double y0 : {0.0, 0.35}) {
+        const StrikeResult f = strike(-side * 2.0, y0, side * v, 0.0, 0.0, -0.1, 0.0, 0.1, frac, 0.1);
+        ASSERT_TRUE(f.finite);
+        EXPECT_FALSE(f.crossed) << "fin, y0 " << y0 << ", dt " << frac << ", side " << side;
+        if (y0 == 0.0) EXPECT_LT(f.vx * side, 0.0) << "fin, middle: bounced back";
+        else EXPECT_GT(f.vy, 0.0) << "fin, tip: deflected over it";
+        EXPECT_LT(f.worst_overlap, 1.03 * v * d_unit);
+        energy_ok(f);
+      }
+      for (double deg : {5.0, 10.0}) {
+        // Glancing onto a 100 m horizontal segment at y = 0, from above (side 1) or below.
+        const double a = deg * kPi / 180.0;
+        const double y0 = side * (r + 1.0);
+        const double x0 = -1.0 / std::tan(a) - 5.0;
+        const StrikeResult g = strike(x0, y0, v * std::cos(a), -side * v * std::sin(a), -20.0, 0.0,
+                                      80.0, 0.0, frac, 0.6);
+        ASSERT_TRUE(g.finite);
+        EXPECT_FALSE(g.crossed) << deg << " deg, dt " << frac << ", side " << side;
+        EXPECT_GT(g.side_after, r);
+        EXPECT_GT(g.vy * side, 0.0) << "moving away";
+        const double vn = v * std::sin(a);
+        EXPECT_LT(g.worst_overlap, 1.03 * vn * d_unit);
+        EXPECT_GT(g.worst_overlap, 0.85 * damped * vn * d_unit);
+        energy_ok(g);
+        if (side > 0)
+          std::printf("[ measured ] %4.1f deg dt %.1f: overlap %.4f r (%.3f vn/w), ledger %.2e of dissipated\n",
+                      deg, frac, g.worst_overlap / r, g.worst_overlap / (vn * d_unit), g.gap / g.dissipated);
+      }
+    }
+  }
+}
