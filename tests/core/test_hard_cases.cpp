@@ -117,6 +117,21 @@ double run_to_rest(Simulation& sim, double ke_rest, double t_max, int every = 10
   return std::numeric_limits<double>::infinity();
 }
 
+// Tolerance of the energy ledger in a damped scene [J]. The dashpots act with the half-step
+// velocity (docs/kernel.md, time integration) and book a first-order excess of z w dt of the
+// energy they dissipate (measured in HardCases.FastParticleNeverPassesThroughAThinWall);
+// bounded here with the fastest contact, w = sqrt(2 emod/m) of the lightest disk against a
+// wall (kn = 2 emod, the same w as two such disks, kn = emod and m_eff = m/2), times 1.5.
+// Plus 1 % of the other dissipation (friction, rolling, local damping), the tolerance of
+// Energy.BalanceClosesInDampedCollapse.
+double ledger_tolerance(const Simulation& sim, const Energy& e, double emod_max, double zeta) {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().inv_mass[i] > 0.0) m_min = std::min(m_min, sim.particles().mass[i]);
+  const double w = std::sqrt(2.0 * emod_max / m_min);
+  return 1.5 * zeta * w * sim.dt() * e.dissipated_dashpot + 0.01 * (e.dissipated() - e.dissipated_dashpot);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -233,11 +248,10 @@ TEST(HardCases, TimeStepAboveTheLimitIsRefusedWithTheLimit) {
 //   hitting a large one at sqrt(2 g 1.5 m) = 5.4 m/s: v sqrt(rho pi (r + R)/(2 emod r)) = 18 %.
 //   A small disk pushed through a large one (what this guards against) shows 100 %.
 // - Comes to rest (kinetic energy below 1e-6 of the potential energy released) within 10 s.
-// - The ledger closes within 2 % of the dissipated energy at the default step (0.5 x the
-//   limit), and its gap halves (ratio 1.6-2.4) at 0.25 x the limit: it is the dashpots'
-//   first-order error (measured 1.2 % and 0.6 %; 0.3 % at 0.125 x), not a leak. Stiff
-//   contacts of light disks are where that error is largest; Energy.BalanceClosesInDamped-
-//   Collapse asks 1 % at 0.2 x the limit.
+// - The ledger closes within ledger_tolerance() (3.2 % of the dissipated energy here) at the
+//   default step (0.5 x the limit), and its gap halves (ratio 1.6-2.4) at 0.25 x the limit:
+//   it is the dashpots' first-order error (measured 1.2 % and 0.6 %; 0.3 % at 0.125 x), not
+//   a leak.
 // Not bounded by r: a large disk that strikes a small one lying on another large disk at
 // v squeezes it by v sqrt(2 m/kn)/2 per contact, a whole small radius from v = 4 m/s at this
 // stiffness (seen when this scene dropped large disks 1.4 m onto small ones: 98 % of r).
@@ -251,6 +265,7 @@ struct SettleResult {
   double worst_small = 0.0;  // largest overlap of a pair with a small disk / small radius
   double worst_wall = 0.0;   // largest wall overlap / radius
   double ledger = 0.0;       // (balance - initial balance) / dissipated [-]
+  double tolerance = 0.0;    // ledger_tolerance() / dissipated [-]
   std::uint64_t steps = 0;
 };
 
@@ -299,6 +314,7 @@ SettleResult settle_size_ratio(double dt_safety) {
   }
   const Energy e = sim.energy();
   res.ledger = (e.balance() - e0.balance()) / e.dissipated();
+  res.tolerance = ledger_tolerance(sim, e, m.emod, m.dp_nratio) / e.dissipated();
   res.steps = sim.stats().steps;
   return res;
 }
@@ -311,8 +327,7 @@ TEST(HardCases, TenToOneSizeRatioSettles) {
   EXPECT_LT(a.t_rest, 10.0);
   EXPECT_LT(a.worst_small, 0.25);
   EXPECT_LT(a.worst_wall, 0.25);
-  EXPECT_GT(a.ledger, -0.02);
-  EXPECT_LT(a.ledger, 0.02);
+  EXPECT_LT(std::abs(a.ledger), a.tolerance);
   // The ledger's gap is the first-order error of the dashpots evaluated at the half-step
   // velocity (docs/kernel.md, time integration): it must halve with the step.
   const SettleResult b = settle_size_ratio(0.25);
@@ -393,8 +408,8 @@ TEST(HardCases, StiffOnSoftColumnCarriesItsWeight) {
 //   contacts in series (2 MN/m and 1 MN/m, 0.67 MN/m) take v sqrt(m/k) = 8.5 cm together,
 //   17 % of r; at rest a soft-soft contact under three disks' weight: 3 x 12 kN / 1 MN/m =
 //   7 % of r.
-// - Comes to rest within 20 s; the ledger closes within 2 % of the dissipated energy (the
-//   dashpots' first-order error, see HardCases.TenToOneSizeRatioSettles).
+// - Comes to rest within 20 s; the ledger closes within ledger_tolerance(), with the stiff
+//   material's w (a conservative bound: the soft contacts are 30 x slower).
 TEST(HardCases, StiffDisksSettleIntoSoftBed) {
   MaterialTable mats;
   const std::uint16_t stiff = mats.add(with_emod(1e9, 0.3));
@@ -431,7 +446,7 @@ TEST(HardCases, StiffDisksSettleIntoSoftBed) {
   EXPECT_LT(worst, 0.25);
   EXPECT_LT(t_rest, 20.0);
   ASSERT_GT(e.dissipated(), 0.0);
-  EXPECT_LT(std::abs(e.balance() - e0.balance()), 0.02 * e.dissipated());
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), ledger_tolerance(sim, e, 1e9, 0.2));
   std::printf("[ measured ] rest at %.2f s (%llu steps), overlap %.4f r, ledger %.2e of dissipated\n",
               t_rest, static_cast<unsigned long long>(sim.stats().steps), worst,
               (e.balance() - e0.balance()) / e.dissipated());
@@ -577,4 +592,327 @@ TEST(HardCases, FastParticleNeverPassesThroughAThinWall) {
       }
     }
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Acute concave corner and sharp convex crest.
+
+// Six disks (r = 0.3-0.5 m) dropped into a V of two segments meeting at 20 degrees. The
+// lowest one wedges between the two walls (normal forces m g/(2 sin 10 deg) = 2.9 m g on it
+// alone, more with the others' weight), the others stack on it.
+// - No NaN; no escape: every centre stays inside the V, at least (1 - 0.15) r from both
+//   lines (the overlap bound below).
+// - Overlap bounded, 15 % of r. Estimates: at rest the lowest disk carries the ~50 kN of the
+//   stack; frictionless, each wall would push with 50 kN/(2 sin 10 deg) = 140 kN, over
+//   kn = 2 emod = 40 MN/m: 3.6 mm, 0.7-1.2 % of r (friction can lock in more as the disk is
+//   driven in: measured 1.8 %). A disk falling 1.2 m (4.9 m/s) on another:
+//   v sqrt(rho pi (r1 + r2)/(2 emod r_min)) <= 12 % of r.
+// - Comes to rest (kinetic energy below 1e-6 of the potential energy released) within 10 s,
+//   and the lowest disk then sits on the V's axis at (r - d)/sin 10 deg above the apex, with
+//   d its overlap with the walls: within 1 mm (a 1 mm offset from the axis, 1e-3 of the
+//   channel's width there, would be an asymmetric wedge).
+// - The ledger closes within ledger_tolerance().
+TEST(HardCases, DisksWedgedInAnAcuteCorner) {
+  const double half = 10.0 * kPi / 180.0, L = 9.0;
+  Walls w;
+  w.add_polyline({-L * std::sin(half), 0.0, L * std::sin(half)},
+                 {L * std::cos(half), 0.0, L * std::cos(half)});
+  Material m = field_material(0.2);
+  Particles p;
+  Uniform u{3};
+  double y = 0.0;
+  std::vector<double> radii;
+  for (int k = 0; k < 6; ++k) {
+    const double r = 0.3 + 0.2 * u();
+    y = std::max(y + 1.2 * r, r / std::sin(half) + 0.3);  // clear of the walls, 0.3 m above its seat
+    p.add(0.02 * (u() - 0.5), y, r, m.density);
+    radii.push_back(r);
+    y += r;
+  }
+  Simulation sim(p, w, table_of(m), Settings{});
+  const Energy e0 = sim.energy();
+  double worst = 0.0, closest = 1e9;
+  double t_rest = std::numeric_limits<double>::infinity();
+  while (sim.time() < 10.0) {
+    sim.run(200);
+    ASSERT_TRUE(state_finite(sim)) << "t = " << sim.time();
+    const Particles& q = sim.particles();
+    worst = std::max({worst, max_pair_overlap_ratio(q), max_wall_overlap_ratio(q, sim.walls())});
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      // Inside the V: on the left of the left segment (drawn downwards to the apex) and of
+      // the right one (drawn upwards from it).
+      const double left = side_of(sim.walls(), 0, q.x[i], q.y[i]);
+      const double right = side_of(sim.walls(), 1, q.x[i], q.y[i]);
+      closest = std::min(closest, std::min(left, right) / q.radius[i]);
+    }
+    if (sim.time() > 1.0 && sim.energy().kinetic() < 1e-6 * (e0.potential - sim.energy().potential)) {
+      t_rest = sim.time();
+      break;
+    }
+  }
+  EXPECT_LT(t_rest, 10.0);
+  EXPECT_LT(worst, 0.15);
+  EXPECT_GT(closest, 0.85);
+  // The lowest disk: the one with the smallest y.
+  const Particles& q = sim.particles();
+  std::size_t low = 0;
+  for (std::size_t i = 1; i < q.size(); ++i)
+    if (q.y[i] < q.y[low]) low = i;
+  const double r = q.radius[low];
+  const double d = r - segment_distance(sim.walls(), 0, q.x[low], q.y[low]);
+  EXPECT_GT(d, 0.0) << "touches the walls";
+  EXPECT_NEAR(q.y[low], (r - d) / std::sin(half), 1e-3);
+  EXPECT_NEAR(q.x[low], 0.0, 1e-3);
+  const Energy e = sim.energy();
+  ASSERT_GT(e.dissipated(), 0.0);
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), ledger_tolerance(sim, e, m.emod, m.dp_nratio));
+  std::printf("[ measured ] rest at %.2f s, overlap %.4f r, closest %.4f r, lowest wall overlap %.2e r, "
+              "ledger %.2e of dissipated\n", t_rest, worst, closest, d / r,
+              (e.balance() - e0.balance()) / e.dissipated());
+}
+
+namespace {
+// Height of the terrain polyline (vx, vy) of wall polyline 0 at x, over its interior part
+// (first and last points are the box's tops) [m].
+double terrain_height(const Walls& w, double x) {
+  for (std::size_t k = 1; k + 2 < w.vertex_count(); ++k)
+    if (x >= w.vx[k] && x <= w.vx[k + 1])
+      return w.vy[k] + (x - w.vx[k]) * (w.vy[k + 1] - w.vy[k]) / (w.vx[k + 1] - w.vx[k]);
+  return std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
+// Two knife-edge crests (apex angle 40 degrees) in a box. A disk with rolling resistance
+// (mu_r = 0.1) rests on each apex, the contact a single vertex, with its centre offset by e
+// from the apex. The moment balance about the centre asks a rolling moment m g e, and the
+// rolling limit is mu_r r N = mu_r r m g cos(phi) (sin(phi) = e/r): the disk holds for
+// e < mu_r r cos(phi) and rolls off beyond. Factor 2.5 either side: e = 0.4 mu_r r holds, e =
+// 2 mu_r r rolls off. Shear dashpots (0.2) damp the elastic rocking, which would otherwise
+// ring on the undamped rolling spring.
+// - The first disk stays: after 5 s its centre has moved less than 1e-3 r (the elastic
+//   deflection, m g sin(phi)/ks and the rolling spring's turn, is ~1e-4 r), and is at rest.
+// - The second rolls off the 70 degree flank and comes to rest on the floor within 10 s.
+// - No NaN; neither is ever under the terrain (centre more than 0.9 r above it) or outside
+//   the box; overlap bounded, 5 % of r (the second falls ~5 m along the flank: its normal
+//   impact on the floor at v sin 20 deg ~ 3.4 m/s gives v sqrt(m/(2 emod)) = 3.8 %).
+TEST(HardCases, RestsOnOrRollsOffASharpCrest) {
+  const double mu_r = 0.1, r = 0.5, t20 = std::tan(20.0 * kPi / 180.0), H = 5.5;
+  Walls w;
+  // Floor at y = 0, crests of height H at x = -4 and x = 4.
+  w.add_polyline({-8.0, -8.0, -4.0 - H * t20, -4.0, -4.0 + H * t20, 4.0 - H * t20, 4.0,
+                  4.0 + H * t20, 8.0, 8.0},
+                 {10.0, 0.0, 0.0, H, 0.0, 0.0, H, 0.0, 0.0, 10.0});
+  Material m = field_material(0.2);
+  m.rr_fric = mu_r;
+  const double mass = disk_mass(m.density, r);
+  const double d_static = mass * kG / (2.0 * m.emod);  // kn = 2 emod on a wall
+  Particles p;
+  for (const auto& [xc, e] : {std::pair{-4.0, 0.4 * mu_r * r}, std::pair{4.0, 2.0 * mu_r * r}}) {
+    const double phi = std::asin(e / (r - d_static));
+    p.add(xc + e, H + (r - d_static) * std::cos(phi), r, m.density);
+  }
+  Simulation sim(p, w, table_of(m), Settings{});
+  const double x_hold0 = p.x[0], y_hold0 = p.y[0];
+  double worst = 0.0, lowest = 1e9;
+  for (int k = 0; k < 100 && sim.time() < 10.0; ++k) {
+    sim.run(static_cast<std::uint64_t>(0.1 / sim.dt()));
+    ASSERT_TRUE(state_finite(sim)) << "t = " << sim.time();
+    const Particles& q = sim.particles();
+    worst = std::max(worst, max_wall_overlap_ratio(q, sim.walls()));
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      ASSERT_GT(q.x[i], -8.0 + 0.9 * r);
+      ASSERT_LT(q.x[i], 8.0 - 0.9 * r);
+      lowest = std::min(lowest, (q.y[i] - terrain_height(sim.walls(), q.x[i])) / r);
+    }
+    if (std::abs(sim.time() - 5.0) < 0.05) {
+      const std::size_t a = index_of(sim, 0);
+      EXPECT_LT(std::hypot(q.x[a] - x_hold0, q.y[a] - y_hold0), 1e-3 * r) << "the held disk crept";
+    }
+  }
+  const Particles& q = sim.particles();
+  const std::size_t a = index_of(sim, 0), b = index_of(sim, 1);
+  EXPECT_LT(std::hypot(q.x[a] - x_hold0, q.y[a] - y_hold0), 1e-3 * r) << "the held disk moved";
+  EXPECT_GT(q.x[b], 4.0 + H * t20 - 0.1) << "rolled off onto the floor";
+  EXPECT_NEAR(q.y[b], r - d_static, 1e-3 * r) << "resting on the floor";
+  EXPECT_LT(sim.energy().kinetic(), 1e-6 * mass * kG * H);
+  EXPECT_GT(lowest, 0.9);
+  EXPECT_LT(worst, 0.05);
+  std::printf("[ measured ] held disk moved %.2e r, rolled disk at x = %.2f m, overlap %.4f r\n",
+              std::hypot(q.x[a] - x_hold0, q.y[a] - y_hold0) / r, q.x[b], worst);
+}
+
+// ---------------------------------------------------------------------------------------
+// A packed column at rest for 1e6 steps.
+
+// 24 disks (r = 0.4-0.5 m, field material), 4 wide and 6 high, settled in a 4 m box with
+// local damping, which
+// is then switched off (as a run does after settling). Settling leaves the column still to
+// round-off, so a vibration is added, as a flow coming to rest leaves one: random
+// velocities of up to 1 mm/s. Then 1e6 steps (900 s). The contact history must be carried
+// across neighbour-list rebuilds and particle re-orderings; to exercise that at rest a
+// rebuild is forced every 1e5 steps (invalidate()).
+// - No creep: no disk moves more than 1e-4 r = 50 um from where it was. The vibration's
+//   amplitude is v/w ~ 1 mm/s / 140 rad/s = 7 um, 1.5e-5 r. A lost or reset shear history at
+//   a rebuild lets a frictional contact slip by fs/ks, up to mu fn/ks ~ 0.6 x the normal
+//   overlap (~0.3 % of r here); a numerical creep of 1 nm per step would add up to 1 mm.
+// - Energy does not grow: kinetic + potential + strain never exceed their value at the
+//   start of the quiet phase by more than 5 % of the added kinetic energy (velocity
+//   Verlet's energy error is an oscillation of relative size (w dt)^2/4 ~ 1 %, not a drift;
+//   the dashpots and friction can only take energy away; no work is done), and the ledger
+//   closes within ledger_tolerance().
+TEST(HardCases, PackedColumnDoesNotCreepOverAMillionSteps) {
+  const Material m = field_material();
+  Particles p;
+  Uniform u{21};
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 4; ++i) p.add(0.5 + 1.0 * i + 0.05 * (j % 2), 0.51 + 1.0 * j, 0.4 + 0.1 * u(), m.density);
+  Walls w;
+  w.add_polyline({0.0, 0.0, 4.0, 4.0}, {10.0, 0.0, 0.0, 10.0});
+  Settings s;
+  s.local_damping = 0.7;
+  Simulation sim(p, w, table_of(m), s);
+  sim.run(20000);
+  sim.set_local_damping(0.0);
+  sim.run(5000);
+  ASSERT_TRUE(state_finite(sim));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sim.particles_mutable().vx[i] = 1e-3 * (2.0 * u() - 1.0) / std::sqrt(2.0);
+    sim.particles_mutable().vy[i] = 1e-3 * (2.0 * u() - 1.0) / std::sqrt(2.0);
+  }
+  std::vector<double> x0(p.size()), y0(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x0[sim.particles().id[i]] = sim.particles().x[i];
+    y0[sim.particles().id[i]] = sim.particles().y[i];
+  }
+  const Energy e0 = sim.energy();
+  const std::uint64_t rebuilds0 = sim.stats().rebuilds;
+  double creep = 0.0, growth = -1e300;
+  auto measure = [&] {
+    const Particles& q = sim.particles();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      creep = std::max(creep, std::hypot(q.x[i] - x0[q.id[i]], q.y[i] - y0[q.id[i]]) / q.radius[i]);
+    growth = std::max(growth, mechanical(sim.energy()) - mechanical(e0));
+  };
+  for (int k = 0; k < 100; ++k) {  // the vibration decays within the first 1e5 steps
+    sim.run(1000);
+    measure();
+  }
+  for (int k = 0; k < 9; ++k) {
+    sim.invalidate();
+    sim.run(100000);
+    ASSERT_TRUE(state_finite(sim));
+    measure();
+  }
+  const Energy e = sim.energy();
+  EXPECT_EQ(sim.stats().steps, 25000u + 1000000u);
+  EXPECT_GE(sim.stats().rebuilds - rebuilds0, 9u);
+  EXPECT_LT(creep, 1e-4);
+  EXPECT_LT(growth, 0.05 * e0.kinetic());
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), ledger_tolerance(sim, e, m.emod, m.dp_nratio));
+  std::printf("[ measured ] creep %.2e r, energy growth %.2e of the added kinetic energy, ledger %.2e "
+              "of dissipated (tolerance %.2e), kinetic at the end %.2e of the added; %llu rebuilds\n",
+              creep, growth / e0.kinetic(), (e.balance() - e0.balance()) / e.dissipated(),
+              ledger_tolerance(sim, e, m.emod, m.dp_nratio) / e.dissipated(), e.kinetic() / e0.kinetic(),
+              static_cast<unsigned long long>(sim.stats().rebuilds - rebuilds0));
+}
+
+// ---------------------------------------------------------------------------------------
+// A cascade of bond failures.
+
+namespace {
+struct DropResult {
+  bool finite = true, outside = false;
+  std::vector<BondBreak> breaks;
+  std::size_t bonds = 0, intact = 0;
+  double gap = 0.0, tolerance = 0.0;  // ledger [J]
+  double released = 0.0;              // [J]
+};
+
+// A bonded block of 6 x 8 disks (square lattice of pitch 1.001 m, r = 0.495-0.5 m: the
+// spread breaks the lattice's symmetry, which would otherwise break whole rows of identical
+// bonds in one step; field material with bonds of pb_emod = emod, pb_ten = 0.5 MPa,
+// pb_coh = 0.25 MPa, pb_fa = 10 deg) dropped from `drop` m onto a floor, in a box 8 m wider
+// on each side; 5 s in all.
+DropResult drop_bonded_block(double drop, double dt_safety) {
+  Material m = field_material();
+  m.pb_emod = m.emod;
+  m.pb_ten = 0.5e6;
+  m.pb_coh = 0.25e6;
+  m.pb_fa_deg = 10.0;
+  const double R = 0.5, pitch = 2.0 * R + 1e-3, margin = 8.0;
+  const int nx = 8, ny = 6;
+  Particles p;
+  Uniform u{99};
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) p.add(margin + R + i * pitch, drop + R + j * pitch, R - 0.005 * u(), m.density);
+  const double W = nx * pitch + 2.0 * margin;
+  Walls w;
+  w.add_polyline({0.0, 0.0, W, W}, {20.0, 0.0, 0.0, 20.0});
+  Settings s;
+  s.dt_safety = dt_safety;
+  Simulation sim(p, w, table_of(m), s);
+  DropResult res;
+  res.bonds = sim.install_bonds(0.02);  // gaps are 0.001-0.011 m
+  const Energy e0 = sim.energy();
+  while (sim.time() < 5.0) {
+    sim.run(100);
+    if (!(res.finite = state_finite(sim))) return res;
+    const Particles& q = sim.particles();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      res.outside |= q.y[i] < 0.8 * R || q.x[i] < 0.8 * R || q.x[i] > W - 0.8 * R;
+  }
+  const Energy e = sim.energy();
+  res.breaks = sim.bond_breaks();
+  res.intact = sim.bonds().size();
+  res.gap = e.balance() - e0.balance();
+  res.released = e.released_bond_breakage;
+  res.tolerance = ledger_tolerance(sim, e, m.emod, m.dp_nratio) + 0.01 * e.released_bond_breakage;
+  return res;
+}
+}  // namespace
+
+// A bonded block (6 x 8 disks, 6 m high) falls 5 m onto a rigid floor and shatters; the
+// same block dropped 0.5 m is the reference.
+// - Bonds break in sequence: at least 10, at no fewer than 5 distinct times; bond_breaks()
+//   holds exactly the bonds that are gone, in time order; none breaks from 0.5 m (a tenth of
+//   the impact energy).
+// - The first break is in the lower half of the block, where it meets the floor: the impact
+//   stress rho c v = 1570 kg/m^3 x 113 m/s x 9.9 m/s = 1.8 MPa starts there and exceeds the
+//   bonds' strength (0.5 MPa).
+// - No NaN; no disk under the floor or beyond the box.
+// - The ledger closes within ledger_tolerance() plus 1 % of the energy the bonds released,
+//   and its gap halves with the step (ratio 1.5-3: first order, not a leak; looser than the
+//   1.6-2.4 of HardCases.TenToOneSizeRatioSettles because the shattering is chaotic and the
+//   two runs break different bonds, 32 and 24). Measured: 3.5 % of the dashpots' dissipation
+//   at the default step. Breaking a bond also costs first-order energy: the force of its
+//   last state is never applied (without dashpots the gap was 20 % of the energy released).
+TEST(HardCases, CascadeOfBondFailuresKeepsTheLedger) {
+  const DropResult high = drop_bonded_block(5.0, 0.5), fine = drop_bonded_block(5.0, 0.25),
+                   low = drop_bonded_block(0.5, 0.5);
+  for (const DropResult* r : {&high, &fine, &low}) {
+    ASSERT_TRUE(r->finite);
+    EXPECT_FALSE(r->outside);
+    EXPECT_EQ(r->bonds, 7u * 6u + 8u * 5u);
+    EXPECT_EQ(r->breaks.size() + r->intact, r->bonds);
+    EXPECT_LT(std::abs(r->gap), r->tolerance);
+  }
+  EXPECT_GT(high.gap / fine.gap, 1.5);
+  EXPECT_LT(high.gap / fine.gap, 3.0);
+  const auto& breaks = high.breaks;
+  EXPECT_GE(breaks.size(), 10u);
+  EXPECT_EQ(low.breaks.size(), 0u);
+  int distinct = 0, tension = 0;
+  for (std::size_t k = 0; k < breaks.size(); ++k) {
+    if (k > 0) EXPECT_GE(breaks[k].time_s, breaks[k - 1].time_s);
+    distinct += k == 0 || breaks[k].time_s > breaks[k - 1].time_s;
+    tension += breaks[k].mode == static_cast<std::uint8_t>(bond::Failure::Tension);
+  }
+  EXPECT_GE(distinct, 5);
+  ASSERT_FALSE(breaks.empty());
+  EXPECT_LT(breaks[0].y, 3.0);
+  std::printf("[ measured ] from 5 m: %zu of %zu bonds broke (%d in tension) at %d distinct times "
+              "(%.3f-%.3f s), first at y = %.2f m; from 0.5 m: %zu; ledger gap %.3g J (tolerance %.3g J, "
+              "released %.3g J), %.3g J at half the step\n",
+              breaks.size(), high.bonds, tension, distinct, breaks.front().time_s, breaks.back().time_s,
+              breaks[0].y, low.breaks.size(), high.gap, high.tolerance, high.released, fine.gap);
 }
