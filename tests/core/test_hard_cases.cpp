@@ -139,22 +139,28 @@ double ledger_tolerance(const Simulation& sim, const Energy& e, double emod_max,
 
 // A bonded block (pb_emod = 10 emod: the bonds, not the contacts, set the limit) resting on
 // a floor of the same material, with loose disks with rolling resistance dropping onto it,
-// run at 0.9x the stated limit without any damping. The stated limit must hold whatever the
-// walls are made of, so the scene is run with the floor of the bonding material.
+// run at 0.9x the stated limit without any damping, with and without rolling resistance.
+// The stated limit must hold whatever the walls are made of, so the floor is of the bonding
+// material: stable_time_step() used to bound such a material by its wall contact alone,
+// dropping the bond, and stated a limit 3 x too large; without rolling resistance this
+// scene then blew up (the ledger's total reached 1e26 x its scale).
 // - No NaN, and the bonds hold (their strength is far above any stress here).
 // - Energy does not grow: the total of the ledger oscillates (velocity Verlet's energy error
 //   is bounded, not secular) but its peak over the second half of the run must not exceed
 //   the peak over the first half by more than 1 % of the initial kinetic + released
 //   potential energy; an instability grows exponentially and fails this at once.
-// - Overlap bounded by the impact of the worst fall: a disk of radius r dropping from y0 hits
+// - Overlap bounded by the impact of the worst fall: a loose disk of radius r (0.5-0.6 m, no
+//   smaller than the block's, so that the bonded disks set the limit) dropping from y0 hits
 //   at most at v = sqrt(2 g (y0 - r)); against a block disk of radius R the contact has
-//   kn = 2 emod r/(r + R) and m_eff <= m = rho pi r^2, so 0.5 kn d^2 <= 0.5 m v^2 gives
-//   d/r <= v sqrt(rho pi (r + R)/(2 emod r)) (a floor contact, kn = 2 emod, is stiffer).
+//   kn = 2 emod r_min/(r + R) and m_eff <= m = rho pi r^2, so 0.5 kn d^2 <= 0.5 m v^2 gives
+//   d <= v sqrt(m (r + R)/(2 emod r_min)) (a floor contact, kn = 2 emod, is stiffer).
 //   +5 % for the velocity Verlet overshoot of the discrete oscillator at this step.
 TEST(HardCases, BondedLatticeStableAtNineTenthsWithWall) {
+  for (const double rr_fric : {0.0, 0.1}) {
+  SCOPED_TRACE("rr_fric = " + std::to_string(rr_fric));
   Material m = field_material();
   m.dp_nratio = 0.0;  // no dissipation but friction and rolling slip
-  m.rr_fric = 0.1;
+  m.rr_fric = rr_fric;
   m.pb_emod = 10.0 * m.emod;
   m.pb_ten = 1e12;
   m.pb_coh = 1e12;
@@ -165,11 +171,11 @@ TEST(HardCases, BondedLatticeStableAtNineTenthsWithWall) {
   Uniform u{7};
   double overlap_bound = 0.0;
   for (int i = 0; i < 5; ++i) {
-    const double r = 0.3 + 0.2 * u(), y0 = 3 * (2 * R + gap) + R + 1.0 + 0.3 * u();
-    p.add(0.3 + i * 1.1, y0, r, m.density);
+    const double r = 0.5 + 0.1 * u(), y0 = 3 * (2 * R + gap) + r + 1.0 + 0.3 * u();
+    p.add(0.3 + i * 1.2, y0, r, m.density);
     p.omega.back() = 2.0 * (u() - 0.5);
-    const double v = std::sqrt(2.0 * kG * (y0 - r));
-    overlap_bound = std::max(overlap_bound, 1.05 * v * std::sqrt(m.density * kPi * (r + R) / (2.0 * m.emod * r)));
+    const double v = std::sqrt(2.0 * kG * (y0 - r)), r_min = std::min(r, R);
+    overlap_bound = std::max(overlap_bound, 1.05 * v * std::sqrt(m.density * kPi * r * r * (r + R) / (2.0 * m.emod * r_min)) / r_min);
   }
   Walls w;
   w.add_polyline({-3.0, -3.0, 9.0, 9.0}, {6.0, 0.0, 0.0, 6.0});  // floor and side walls, material 0
@@ -199,8 +205,9 @@ TEST(HardCases, BondedLatticeStableAtNineTenthsWithWall) {
   EXPECT_LT(peak_second - peak_first, 0.01 * scale);
   EXPECT_LT(std::abs(peak_second), 0.05 * scale) << "ledger: Verlet oscillation only";
   EXPECT_LT(worst_overlap, overlap_bound);
-  std::printf("[ measured ] limit %.4g s, ledger peaks %.3g / %.3g of scale, overlap %.4f r (bound %.4f)\n",
-              limit, peak_first / scale, peak_second / scale, worst_overlap, overlap_bound);
+  std::printf("[ measured ] rr_fric %.1f: limit %.4g s, ledger peaks %.3g / %.3g of scale, overlap %.4f r (bound %.4f)\n",
+              rr_fric, limit, peak_first / scale, peak_second / scale, worst_overlap, overlap_bound);
+  }
 }
 
 // A user time step just above the limit (1 % above) is refused, and the message states the
@@ -826,6 +833,7 @@ struct DropResult {
   std::size_t bonds = 0, intact = 0;
   double gap = 0.0, tolerance = 0.0;  // ledger [J]
   double released = 0.0;              // [J]
+  double dashpot = 0.0;               // [J]
 };
 
 // A bonded block of 6 x 8 disks (square lattice of pitch 1.001 m, r = 0.495-0.5 m: the
@@ -866,6 +874,7 @@ DropResult drop_bonded_block(double drop, double dt_safety) {
   res.intact = sim.bonds().size();
   res.gap = e.balance() - e0.balance();
   res.released = e.released_bond_breakage;
+  res.dashpot = e.dissipated_dashpot;
   res.tolerance = ledger_tolerance(sim, e, m.emod, m.dp_nratio) + 0.01 * e.released_bond_breakage;
   return res;
 }
@@ -883,7 +892,7 @@ DropResult drop_bonded_block(double drop, double dt_safety) {
 // - The ledger closes within ledger_tolerance() plus 1 % of the energy the bonds released,
 //   and its gap halves with the step (ratio 1.5-3: first order, not a leak; looser than the
 //   1.6-2.4 of HardCases.TenToOneSizeRatioSettles because the shattering is chaotic and the
-//   two runs break different bonds, 32 and 24). Measured: 3.5 % of the dashpots' dissipation
+//   two runs break different bonds, 32 and 24). Measured: 3.3 % of the dashpots' dissipation
 //   at the default step. Breaking a bond also costs first-order energy: the force of its
 //   last state is never applied (without dashpots the gap was 20 % of the energy released).
 TEST(HardCases, CascadeOfBondFailuresKeepsTheLedger) {
@@ -912,7 +921,206 @@ TEST(HardCases, CascadeOfBondFailuresKeepsTheLedger) {
   EXPECT_LT(breaks[0].y, 3.0);
   std::printf("[ measured ] from 5 m: %zu of %zu bonds broke (%d in tension) at %d distinct times "
               "(%.3f-%.3f s), first at y = %.2f m; from 0.5 m: %zu; ledger gap %.3g J (tolerance %.3g J, "
-              "released %.3g J), %.3g J at half the step\n",
+              "released %.3g J, dashpots %.3g J), %.3g J at half the step\n",
               breaks.size(), high.bonds, tension, distinct, breaks.front().time_s, breaks.back().time_s,
-              breaks[0].y, low.breaks.size(), high.gap, high.tolerance, high.released, fine.gap);
+              breaks[0].y, low.breaks.size(), high.gap, high.tolerance, high.released, high.dashpot, fine.gap);
+}
+
+// ---------------------------------------------------------------------------------------
+// Debris against a vertical cliff.
+
+// A block of 24 loose disks (r = 0.4-0.5 m, field material with rolling resistance 0.05)
+// runs along a floor at 15 m/s into a vertical cliff 12 m high and piles up against it.
+// - Never through the cliff, under the floor or out of the box: every centre stays at
+//   least 0.7 r inside.
+// - Overlap bounded, 30 % of r. A single disk stopped by the cliff: v sqrt(m/kn) =
+//   15 m/s x sqrt(rho pi/(2 emod)) r = 17 % of r (undamped; the dashpot lowers it to
+//   0.76 x that, see HardCases.FastParticleNeverPassesThroughAThinWall). The disks behind
+//   arrive as the first contact unloads, each row stopped by the one before, so the
+//   force chain carries little more than one disk's impact at a time (measured 18.5 %), not
+//   the block's (all 24 at once would give sqrt(24) x 17 % = 83 %).
+// - Comes to rest (kinetic energy below 1e-6 of its initial value) within 15 s; the ledger
+//   closes within ledger_tolerance().
+TEST(HardCases, DebrisAgainstAVerticalCliff) {
+  Material m = field_material(0.2);
+  m.rr_fric = 0.05;
+  Walls w;
+  const double cliff = 20.0, H = 12.0;
+  w.add_polyline({-12.0, -12.0, cliff, cliff}, {10.0, 0.0, 0.0, H});
+  Particles p;
+  Uniform u{17};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 6; ++i) {
+      const double r = 0.4 + 0.1 * u();
+      p.add(-9.0 + 1.0 * i + 0.05 * (j % 2), 0.5 + 1.0 * j + (r < 0.5 && j == 0 ? r - 0.5 : 0.0) + 1e-3, r,
+            m.density);
+      p.vx.back() = 15.0;
+    }
+  Simulation sim(p, w, table_of(m), Settings{});
+  const Energy e0 = sim.energy();
+  double worst = 0.0, closest = 1e9;
+  double t_rest = std::numeric_limits<double>::infinity();
+  while (sim.time() < 15.0) {
+    sim.run(50);
+    ASSERT_TRUE(state_finite(sim)) << "t = " << sim.time();
+    const Particles& q = sim.particles();
+    worst = std::max({worst, max_pair_overlap_ratio(q), max_wall_overlap_ratio(q, sim.walls())});
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double r = q.radius[i];
+      closest = std::min({closest, (cliff - q.x[i]) / r, q.y[i] / r, (q.x[i] + 12.0) / r});
+    }
+    if (sim.energy().kinetic() < 1e-6 * e0.kinetic()) {
+      t_rest = sim.time();
+      break;
+    }
+  }
+  const Energy e = sim.energy();
+  EXPECT_GT(closest, 0.7);
+  EXPECT_LT(worst, 0.30);
+  EXPECT_LT(t_rest, 15.0);
+  ASSERT_GT(e.dissipated(), 0.0);
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), ledger_tolerance(sim, e, m.emod, m.dp_nratio));
+  double x_front = -1e9;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) x_front = std::max(x_front, sim.particles().x[i]);
+  std::printf("[ measured ] rest at %.2f s, overlap %.4f r, closest %.3f r, front at %.2f m, "
+              "ledger %.2e of dissipated\n", t_rest, worst, closest, x_front,
+              (e.balance() - e0.balance()) / e.dissipated());
+}
+
+// ---------------------------------------------------------------------------------------
+// A nearly flat runout zone where the flow must stop.
+
+namespace {
+constexpr double kRunoutSlopeDeg = 2.0;
+
+// A 2 degree plane (downhill to +x) 200 m long with end walls; a disk of radius r there,
+// centre x along the slope and resting on it with its static overlap.
+Walls runout_plane() {
+  const double s = std::tan(kRunoutSlopeDeg * kPi / 180.0);
+  Walls w;
+  w.add_polyline({0.0, 0.0, 200.0, 200.0}, {20.0, 0.0, -200.0 * s, 20.0});
+  return w;
+}
+double plane_height(double x) { return -x * std::tan(kRunoutSlopeDeg * kPi / 180.0); }
+}  // namespace
+
+// A single disk rolling down the 2 degree plane at 5 m/s. Rolling resistance (eqs. 6-7) with
+// mu_r = 0.1 > tan 2 deg = 0.035 must stop it: rolling without slip,
+//   a = -g (mu_r cos(theta) - sin(theta)) / (1 + I/(m r^2)) = -0.425 m/s^2 (disk: I = m r^2/2),
+// so it stops after v0^2/(2|a|) = 29.4 m and v0/|a| = 11.8 s, within 0.5 % (the moment
+// saturates within a few steps; the lever arm is r less half the overlap, 3e-4 r). Friction
+// (0.3) holds the contact in rolling: it needs |F_t| = m(|a|/2 + mu_r g cos) = 0.19 m g.
+// Once stopped it stays: mu_r > tan(theta), moved less than 1 mm over the next 10 s.
+// Without rolling resistance the same disk never stops: it accelerates at
+// (2/3) g sin(theta) = 0.228 m/s^2, within 1 %.
+TEST(HardCases, NearlyFlatRunoutStopsARollingDisk) {
+  const double r = 0.5, v0 = 5.0, th = kRunoutSlopeDeg * kPi / 180.0, mu_r = 0.1;
+  auto make = [&](double rr) {
+    Material m = field_material(0.2);
+    m.rr_fric = rr;
+    const double d = disk_mass(m.density, r) * kG * std::cos(th) / (2.0 * m.emod);
+    Particles p;
+    const double x0 = 10.0;
+    p.add(x0 + (r - d) * std::sin(th), plane_height(x0) + (r - d) * std::cos(th), r, m.density);
+    p.vx[0] = v0 * std::cos(th);
+    p.vy[0] = -v0 * std::sin(th);
+    p.omega[0] = -v0 / r;
+    return Simulation(p, runout_plane(), table_of(m), Settings{});
+  };
+  Simulation sim = make(mu_r);
+  const double a = kG * (mu_r * std::cos(th) - std::sin(th)) / 1.5;
+  const double x0 = sim.particles().x[0], y0 = sim.particles().y[0];
+  // Stopped: the speed along the slope changes sign (or reaches 0).
+  double t_stop = -1.0;
+  while (sim.time() < 30.0) {
+    sim.step();
+    const Particles& q = sim.particles();
+    if (q.vx[0] * std::cos(th) - q.vy[0] * std::sin(th) <= 0.0) {
+      t_stop = sim.time();
+      break;
+    }
+  }
+  ASSERT_TRUE(state_finite(sim));
+  const double dist = std::hypot(sim.particles().x[0] - x0, sim.particles().y[0] - y0);
+  EXPECT_NEAR(t_stop, v0 / a, 0.005 * v0 / a);
+  EXPECT_NEAR(dist, v0 * v0 / (2.0 * a), 0.005 * v0 * v0 / (2.0 * a));
+  const double xs = sim.particles().x[0], ys = sim.particles().y[0];
+  sim.run(static_cast<std::uint64_t>(10.0 / sim.dt()));
+  EXPECT_LT(std::hypot(sim.particles().x[0] - xs, sim.particles().y[0] - ys), 1e-3) << "stays stopped";
+  EXPECT_GT(sim.particles().y[0] - plane_height(sim.particles().x[0]), 0.99 * r / std::cos(th));
+
+  Simulation free_roll = make(0.0);
+  free_roll.run(static_cast<std::uint64_t>(5.0 / free_roll.dt()));
+  const Particles& q = free_roll.particles();
+  const double v = q.vx[0] * std::cos(th) - q.vy[0] * std::sin(th);
+  const double a_free = 2.0 / 3.0 * kG * std::sin(th);
+  EXPECT_NEAR(v, v0 + a_free * free_roll.time(), 0.01 * a_free * free_roll.time());
+  std::printf("[ measured ] stopped after %.3f s and %.3f m (theory %.3f s, %.3f m); "
+              "without rolling resistance %.4f m/s after %.2f s (theory %.4f)\n",
+              t_stop, dist, v0 / a, v0 * v0 / (2.0 * a), v, free_roll.time(), v0 + a_free * free_roll.time());
+}
+
+// A group of 24 disks (3 layers, r = 0.4-0.5 m) sliding down the 2 degree plane at 5 m/s
+// without spin: friction turns sliding into rolling, and rolling resistance (mu_r = 0.1
+// against the wall, the smaller moment arm r1 r2/(r1 + r2) between disks) must bring it to
+// rest in finite time.
+// - At rest (kinetic energy below 1e-6 of the initial) within 3 x the single disk's stopping
+//   time (35 s): the group dissipates more (sliding before rolling, collisions, dashpots).
+// - The front has run no farther than 2 x the single disk's 29 m (a disk pushed by those
+//   behind can run farther than alone, but the group's energy is the same per mass and it
+//   loses it faster).
+// - No NaN; nobody under the plane (centre more than 0.9 r above it) or out of the domain;
+//   overlap below 10 % of r (the static load of the two layers above, ~20 kN, over
+//   kn = emod = 20 MN/m is 0.2 % of r; the layers start 7-30 cm apart and settle onto each
+//   other at under 2.5 m/s: v sqrt(rho pi (r1 + r2)/(2 emod r)) < 4.5 %). The ledger closes
+//   within ledger_tolerance().
+TEST(HardCases, NearlyFlatRunoutStopsAGroup) {
+  const double th = kRunoutSlopeDeg * kPi / 180.0, v0 = 5.0;
+  Material m = field_material(0.2);
+  m.rr_fric = 0.1;
+  Particles p;
+  Uniform u{23};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const double r = 0.4 + 0.1 * u();
+      const double x = 10.0 + 1.01 * i + 0.5 * (j % 2);
+      p.add(x, plane_height(x) + 0.501 + 0.95 * j, r, m.density);
+      p.vx.back() = v0 * std::cos(th);
+      p.vy.back() = -v0 * std::sin(th);
+    }
+  const Walls w = runout_plane();
+  Simulation sim(p, w, table_of(m), Settings{});
+  const Energy e0 = sim.energy();
+  const double a_single = kG * (m.rr_fric * std::cos(th) - std::sin(th)) / 1.5;
+  const double t_single = v0 / a_single, s_single = v0 * v0 / (2.0 * a_single);
+  double worst = 0.0, lowest = 1e9, x_front0 = -1e9;
+  for (std::size_t i = 0; i < p.size(); ++i) x_front0 = std::max(x_front0, p.x[i]);
+  double t_rest = std::numeric_limits<double>::infinity();
+  while (sim.time() < 3.0 * t_single) {
+    sim.run(200);
+    ASSERT_TRUE(state_finite(sim)) << "t = " << sim.time();
+    const Particles& q = sim.particles();
+    worst = std::max({worst, max_pair_overlap_ratio(q), max_wall_overlap_ratio(q, sim.walls())});
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      lowest = std::min(lowest, (q.y[i] - plane_height(q.x[i])) * std::cos(th) / q.radius[i]);
+      ASSERT_GT(q.x[i], 0.0);
+      ASSERT_LT(q.x[i], 200.0);
+    }
+    if (sim.energy().kinetic() < 1e-6 * e0.kinetic()) {
+      t_rest = sim.time();
+      break;
+    }
+  }
+  double x_front = -1e9;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) x_front = std::max(x_front, sim.particles().x[i]);
+  const Energy e = sim.energy();
+  EXPECT_LT(t_rest, 3.0 * t_single);
+  EXPECT_LT((x_front - x_front0) / std::cos(th), 2.0 * s_single);
+  EXPECT_GT(lowest, 0.9);
+  EXPECT_LT(worst, 0.10);
+  EXPECT_LT(std::abs(e.balance() - e0.balance()), ledger_tolerance(sim, e, m.emod, m.dp_nratio));
+  std::printf("[ measured ] group at rest after %.2f s (single disk %.2f s), front ran %.2f m "
+              "(single %.2f m), overlap %.4f r, lowest %.3f r, ledger %.2e of dissipated\n",
+              t_rest, t_single, (x_front - x_front0) / std::cos(th), s_single, worst, lowest,
+              (e.balance() - e0.balance()) / e.dissipated());
 }
