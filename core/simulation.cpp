@@ -29,6 +29,22 @@ std::string num(double v) {
 
 std::size_t block_count(std::size_t n) { return (n + Simulation::kBlock - 1) / Simulation::kBlock; }
 
+// Calls body(k) for k = 0 .. n-1: on the OpenMP team when `parallel`, else in a plain loop.
+// Not 'omp parallel for if (parallel)': a region entered with a false if-clause still ends
+// in libgomp's team barrier, which makes a futex system call (strace: 3 per step, one per
+// region), 1.5-2.5 us each on a shared VM. That was most of a small scene's step (4.5 of
+// 5 us for 24 disks), and made HardCases.PackedColumnDoesNotCreepOverAMillionSteps take
+// 8-19 s. The same body runs in the same order either way, so results do not change.
+template <class F>
+inline void for_each_index(std::int64_t n, bool parallel, F&& body) {
+  if (parallel) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) body(k);
+  } else {
+    for (std::int64_t k = 0; k < n; ++k) body(k);
+  }
+}
+
 double sum_blocks(std::vector<double>& blk) {
   double s = 0.0;
   for (double v : blk) s += v;
@@ -328,16 +344,22 @@ void Simulation::drift() {
   const double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : v2max) if (n >= s_.parallel_min)
-  for (std::int64_t i = 0; i < n; ++i) {
+  // Half kick and drift of particle i; returns its squared speed.
+  auto kick_drift = [=](std::int64_t i) {
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
     vy[i] += h * (fy[i] * im[i] + gy * mobile);
     w[i] += h * mz[i] * ii[i];
     x[i] += vx[i] * dt;
     y[i] += vy[i] * dt;
-    v2max = std::max(v2max, vx[i] * vx[i] + vy[i] * vy[i]);
+    return vx[i] * vx[i] + vy[i] * vy[i];
+  };
+  double v2max = 0.0;
+  if (n >= s_.parallel_min) {  // see for_each_index()
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
   }
   max_disp_ += std::sqrt(v2max) * dt;
   double wall_step = 0.0;  // largest wall displacement this step [m]
@@ -445,8 +467,7 @@ void Simulation::pair_pass() {
     e_roll_out += e_roll;
   };
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
@@ -464,7 +485,7 @@ void Simulation::pair_pass() {
       blk_friction_[b] += e_fric;
       blk_rolling_[b] += e_roll;
     }
-  }
+  });
 }
 
 template <ContactLaw L, bool Rolling, bool E, bool Integrate>
@@ -510,8 +531,7 @@ void Simulation::particle_pass() {
   std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
   std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
                            e_ext = 0.0;
     double* wfx = blk_wfx.data() + b * npoly;
@@ -671,7 +691,7 @@ void Simulation::particle_pass() {
       blk_walls_[b] += e_wall;
       blk_ext_[b] += e_ext;
     }
-  }
+  });
   for (int k = 0; k < npoly; ++k) {
     double sx = 0.0, sy = 0.0;
     for (std::int64_t b = 0; b < nb; ++b) {
@@ -749,8 +769,7 @@ void Simulation::bond_pass() {
   // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
   const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
   const double dt = dt_;
-#pragma omp parallel for schedule(static) if (nb >= s_.parallel_min)
-  for (std::int64_t k = 0; k < nb; ++k) {
+  for_each_index(nb, nb >= s_.parallel_min, [&](std::int64_t k) {
     const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
@@ -778,7 +797,7 @@ void Simulation::bond_pass() {
     bonds_.out_fy[k] = st.fn * ny + st.fs * nx;
     bonds_.out_mi[k] = ai * st.fs + st.mb;
     bonds_.out_mj[k] = aj * st.fs - st.mb;
-  }
+  });
 }
 
 void Simulation::scale_bond_strength(double factor) {
@@ -871,8 +890,7 @@ void Simulation::attraction_pass() {
     }
   };
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
     if (nm == 1) {
@@ -888,7 +906,7 @@ void Simulation::attraction_pass() {
         inv_d0 = pp.arr_inv_d0;
       });
     }
-  }
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -942,8 +960,7 @@ void Simulation::pore_pass() {
   const PoreWater::Seepage mode = pw_.seepage;
   const double dt = dt_;
   const bool e = s_.track_energy;
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     double work = 0.0, dissipated = 0.0;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
@@ -982,7 +999,7 @@ void Simulation::pore_pass() {
     }
     blk_pore_work_[b] = work;
     blk_pore_drag_[b] = dissipated;
-  }
+  });
   if (e) {
     dissipated_.work_pore_water += sum_blocks(blk_pore_work_);
     dissipated_.dissipated_pore_drag += sum_blocks(blk_pore_drag_);
