@@ -98,23 +98,12 @@ double mechanical(const Energy& e) {
   return e.kinetic() + e.potential + e.strain + e.potential_attraction;
 }
 
-// Value of particle id k's field (the kernel re-orders particles).
+// Current index of the particle with this id (the kernel re-orders particles).
 std::size_t index_of(const Simulation& sim, std::uint32_t id) {
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.id[i] == id) return i;
   return p.size();
-}
-
-// Runs until the kinetic energy falls below ke_rest [J] or t_max [s] passes, checking every
-// `every` steps that the state is finite; returns the time it came to rest (inf if not).
-double run_to_rest(Simulation& sim, double ke_rest, double t_max, int every = 100) {
-  while (sim.time() < t_max) {
-    sim.run(static_cast<std::uint64_t>(every));
-    if (!state_finite(sim)) return std::numeric_limits<double>::quiet_NaN();
-    if (sim.energy().kinetic() < ke_rest) return sim.time();
-  }
-  return std::numeric_limits<double>::infinity();
 }
 
 // Tolerance of the energy ledger in a damped scene [J]. The dashpots act with the half-step
@@ -573,8 +562,11 @@ TEST(HardCases, FastParticleNeverPassesThroughAThinWall) {
         const StrikeResult f = strike(-side * 2.0, y0, side * v, 0.0, 0.0, -0.1, 0.0, 0.1, frac, 0.1);
         ASSERT_TRUE(f.finite);
         EXPECT_FALSE(f.crossed) << "fin, y0 " << y0 << ", dt " << frac << ", side " << side;
-        if (y0 == 0.0) EXPECT_LT(f.vx * side, 0.0) << "fin, middle: bounced back";
-        else EXPECT_GT(f.vy, 0.0) << "fin, tip: deflected over it";
+        if (y0 == 0.0) {
+          EXPECT_LT(f.vx * side, 0.0) << "fin, middle: bounced back";
+        } else {
+          EXPECT_GT(f.vy, 0.0) << "fin, tip: deflected over it";
+        }
         EXPECT_LT(f.worst_overlap, 1.03 * v * d_unit);
         energy_ok(f);
       }
@@ -912,7 +904,9 @@ TEST(HardCases, CascadeOfBondFailuresKeepsTheLedger) {
   EXPECT_EQ(low.breaks.size(), 0u);
   int distinct = 0, tension = 0;
   for (std::size_t k = 0; k < breaks.size(); ++k) {
-    if (k > 0) EXPECT_GE(breaks[k].time_s, breaks[k - 1].time_s);
+    if (k > 0) {
+      EXPECT_GE(breaks[k].time_s, breaks[k - 1].time_s);
+    }
     distinct += k == 0 || breaks[k].time_s > breaks[k - 1].time_s;
     tension += breaks[k].mode == static_cast<std::uint8_t>(bond::Failure::Tension);
   }
