@@ -127,12 +127,12 @@ double ledger_tolerance(const Simulation& sim, const Energy& e, double emod_max,
 // Time step at 0.9x the stable limit, and one above it.
 
 // A bonded block (pb_emod = 10 emod: the bonds, not the contacts, set the limit) resting on
-// a floor of the same material, with loose disks with rolling resistance dropping onto it,
-// run at 0.9x the stated limit without any damping, with and without rolling resistance.
+// a floor of the same material, with loose disks dropping onto it, run at 0.9x the stated
+// limit without any damping, with and without rolling resistance.
 // The stated limit must hold whatever the walls are made of, so the floor is of the bonding
 // material: stable_time_step() used to bound such a material by its wall contact alone,
 // dropping the bond, and stated a limit 3 x too large; without rolling resistance this
-// scene then blew up (the ledger's total reached 1e26 x its scale).
+// scene then blew up (the ledger's total reached 2e21 x its scale).
 // - No NaN, and the bonds hold (their strength is far above any stress here).
 // - Energy does not grow: the total of the ledger oscillates (velocity Verlet's energy error
 //   is bounded, not secular) but its peak over the second half of the run must not exceed
@@ -244,7 +244,7 @@ TEST(HardCases, TimeStepAboveTheLimitIsRefusedWithTheLimit) {
 //   hitting a large one at sqrt(2 g 1.5 m) = 5.4 m/s: v sqrt(rho pi (r + R)/(2 emod r)) = 18 %.
 //   A small disk pushed through a large one (what this guards against) shows 100 %.
 // - Comes to rest (kinetic energy below 1e-6 of the potential energy released) within 10 s.
-// - The ledger closes within ledger_tolerance() (3.2 % of the dissipated energy here) at the
+// - The ledger closes within ledger_tolerance() (4.3 % of the dissipated energy here) at the
 //   default step (0.5 x the limit), and its gap halves (ratio 1.6-2.4) at 0.25 x the limit:
 //   it is the dashpots' first-order error (measured 1.2 % and 0.6 %; 0.3 % at 0.125 x), not
 //   a leak.
@@ -256,7 +256,7 @@ TEST(HardCases, TimeStepAboveTheLimitIsRefusedWithTheLimit) {
 namespace {
 struct SettleResult {
   bool finite = true;
-  int escaped = 0;           // disk-steps with a centre closer than 0.85 radii to a wall
+  int escaped = 0;           // checks (every 200 steps) finding a centre within 0.85 r of a wall
   double t_rest = std::numeric_limits<double>::infinity();  // [s]
   double worst_small = 0.0;  // largest overlap of a pair with a small disk / small radius
   double worst_wall = 0.0;   // largest wall overlap / radius
@@ -333,9 +333,9 @@ TEST(HardCases, TenToOneSizeRatioSettles) {
   EXPECT_GT(a.ledger / b.ledger, 1.6);
   EXPECT_LT(a.ledger / b.ledger, 2.4);
   std::printf("[ measured ] rest at %.2f s (%llu steps), overlap small %.4f r, wall %.4f r, "
-              "ledger %.2e / %.2e of dissipated at 0.5 / 0.25 of the limit\n",
+              "ledger %.2e / %.2e of dissipated at 0.5 / 0.25 of the limit (tolerance %.2e)\n",
               a.t_rest, static_cast<unsigned long long>(a.steps), a.worst_small, a.worst_wall,
-              a.ledger, b.ledger);
+              a.ledger, b.ledger, a.tolerance);
 }
 
 // ---------------------------------------------------------------------------------------
