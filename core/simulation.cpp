@@ -29,6 +29,22 @@ std::string num(double v) {
 
 std::size_t block_count(std::size_t n) { return (n + Simulation::kBlock - 1) / Simulation::kBlock; }
 
+// Calls body(k) for k = 0 .. n-1: on the OpenMP team when `parallel`, else in a plain loop.
+// Not 'omp parallel for if (parallel)': a region entered with a false if-clause still ends
+// in libgomp's team barrier, which makes a futex system call (strace: 3 per step, one per
+// region), 1.5-2.5 us each on a shared VM. That was most of a small scene's step (4.5 of
+// 5 us for 24 disks), and made HardCases.PackedColumnDoesNotCreepOverAMillionSteps take
+// 8-19 s. The same body runs in the same order either way, so results do not change.
+template <class F>
+inline void for_each_index(std::int64_t n, bool parallel, F&& body) {
+  if (parallel) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) body(k);
+  } else {
+    for (std::int64_t k = 0; k < n; ++k) body(k);
+  }
+}
+
 double sum_blocks(std::vector<double>& blk) {
   double s = 0.0;
   for (double v : blk) s += v;
@@ -87,29 +103,35 @@ double stable_time_step(const Particles& p, const Walls& w, const MaterialTable&
   std::vector<double> kn_max(nm, 0.0), ks_max(nm, 0.0), kroll_max(nm, 0.0);
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = 0; b < nm; ++b) {
-      if (!used[b] && !wall_used[b]) continue;
       const PairParams& pp = mat.pair(a, b);
-      double kn = 0.0, ks = 0.0;
-      if (law == ContactLaw::Linear) {
-        // kn = 2 E* min(R1,R2)/(R1+R2) <= E* between disks; 2 E* against a wall (L = R).
-        const double factor = wall_used[b] ? 2.0 : 1.0;
-        kn = factor * pp.emod;
-        ks = kn * pp.inv_kratio;
-      } else {
-        kn = pp.kn;
-        ks = pp.kt;
+      // Material b may be used by particles and by walls alike: each kind of contact is
+      // bounded on its own (a wall contact is stiffer, but only a disk-disk contact carries
+      // a bond). Bounding both by the wall case alone dropped the bond, so a wall of the
+      // bonding material made the limit too large (a bonded lattice with pb_emod = 10 emod
+      // blew up at 0.9x the stated limit: HardCases.BondedLatticeStableAtNineTenthsWithWall).
+      for (const bool wall : {false, true}) {
+        if (wall ? !wall_used[b] : !used[b]) continue;
+        double kn = 0.0, ks = 0.0;
+        if (law == ContactLaw::Linear) {
+          // kn = 2 E* min(R1,R2)/(R1+R2) <= E* between disks; 2 E* against a wall (L = R).
+          kn = (wall ? 2.0 : 1.0) * pp.emod;
+          ks = kn * pp.inv_kratio;
+        } else {
+          kn = pp.kn;
+          ks = pp.kt;
+        }
+        // A parallel bond adds kn_bar A_bar = pb_emod 2 min(R1,R2)/(R1+R2) <= pb_emod in
+        // parallel with the contact, and kn_bar I_bar <= pb_emod R^2/3 in rotation.
+        if (pp.pb_emod > 0.0 && !wall) {
+          kn += pp.pb_emod;
+          ks += pp.pb_emod * pp.pb_inv_kratio;
+          kroll_max[a] = std::max(kroll_max[a], pp.pb_emod / 3.0);
+        }
+        kn_max[a] = std::max(kn_max[a], kn);
+        ks_max[a] = std::max(ks_max[a], ks);
+        if (pp.rr_fric > 0.0)
+          kroll_max[a] = std::max(kroll_max[a], law == ContactLaw::Linear ? ks : pp.kroll);
       }
-      // A parallel bond adds kn_bar A_bar = pb_emod 2 min(R1,R2)/(R1+R2) <= pb_emod in
-      // parallel with the contact, and kn_bar I_bar <= pb_emod R^2/3 in rotation.
-      if (pp.pb_emod > 0.0 && !wall_used[b]) {
-        kn += pp.pb_emod;
-        ks += pp.pb_emod * pp.pb_inv_kratio;
-        kroll_max[a] = std::max(kroll_max[a], pp.pb_emod / 3.0);
-      }
-      kn_max[a] = std::max(kn_max[a], kn);
-      ks_max[a] = std::max(ks_max[a], ks);
-      if (pp.rr_fric > 0.0)
-        kroll_max[a] = std::max(kroll_max[a], law == ContactLaw::Linear ? ks : pp.kroll);
     }
   constexpr double kContacts = 6.0;
   double dt = std::numeric_limits<double>::infinity();
@@ -322,16 +344,22 @@ void Simulation::drift() {
   const double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : v2max) if (n >= s_.parallel_min)
-  for (std::int64_t i = 0; i < n; ++i) {
+  // Half kick and drift of particle i; returns its squared speed.
+  auto kick_drift = [=](std::int64_t i) {
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
     vy[i] += h * (fy[i] * im[i] + gy * mobile);
     w[i] += h * mz[i] * ii[i];
     x[i] += vx[i] * dt;
     y[i] += vy[i] * dt;
-    v2max = std::max(v2max, vx[i] * vx[i] + vy[i] * vy[i]);
+    return vx[i] * vx[i] + vy[i] * vy[i];
+  };
+  double v2max = 0.0;
+  if (n >= s_.parallel_min) {  // see for_each_index()
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
   }
   max_disp_ += std::sqrt(v2max) * dt;
   double wall_step = 0.0;  // largest wall displacement this step [m]
@@ -439,8 +467,7 @@ void Simulation::pair_pass() {
     e_roll_out += e_roll;
   };
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
@@ -458,7 +485,7 @@ void Simulation::pair_pass() {
       blk_friction_[b] += e_fric;
       blk_rolling_[b] += e_roll;
     }
-  }
+  });
 }
 
 template <ContactLaw L, bool Rolling, bool E, bool Integrate>
@@ -504,8 +531,7 @@ void Simulation::particle_pass() {
   std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
   std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
                            e_ext = 0.0;
     double* wfx = blk_wfx.data() + b * npoly;
@@ -665,7 +691,7 @@ void Simulation::particle_pass() {
       blk_walls_[b] += e_wall;
       blk_ext_[b] += e_ext;
     }
-  }
+  });
   for (int k = 0; k < npoly; ++k) {
     double sx = 0.0, sy = 0.0;
     for (std::int64_t b = 0; b < nb; ++b) {
@@ -743,8 +769,7 @@ void Simulation::bond_pass() {
   // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
   const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
   const double dt = dt_;
-#pragma omp parallel for schedule(static) if (nb >= s_.parallel_min)
-  for (std::int64_t k = 0; k < nb; ++k) {
+  for_each_index(nb, nb >= s_.parallel_min, [&](std::int64_t k) {
     const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
@@ -772,7 +797,7 @@ void Simulation::bond_pass() {
     bonds_.out_fy[k] = st.fn * ny + st.fs * nx;
     bonds_.out_mi[k] = ai * st.fs + st.mb;
     bonds_.out_mj[k] = aj * st.fs - st.mb;
-  }
+  });
 }
 
 void Simulation::set_friction(MaterialTable materials) {
@@ -909,8 +934,7 @@ void Simulation::attraction_pass() {
     }
   };
 
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
     if (nm == 1) {
@@ -926,7 +950,7 @@ void Simulation::attraction_pass() {
         inv_d0 = pp.arr_inv_d0;
       });
     }
-  }
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -980,8 +1004,7 @@ void Simulation::pore_pass() {
   const PoreWater::Seepage mode = pw_.seepage;
   const double dt = dt_;
   const bool e = s_.track_energy;
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(n) >= s_.parallel_min)
-  for (std::int64_t b = 0; b < nb; ++b) {
+  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     double work = 0.0, dissipated = 0.0;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
@@ -1022,7 +1045,7 @@ void Simulation::pore_pass() {
     }
     blk_pore_work_[b] = work;
     blk_pore_drag_[b] = dissipated;
-  }
+  });
   if (e) {
     dissipated_.work_pore_water += sum_blocks(blk_pore_work_);
     dissipated_.dissipated_pore_drag += sum_blocks(blk_pore_drag_);
