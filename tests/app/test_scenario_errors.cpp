@@ -47,7 +47,7 @@ TEST(ScenarioErrors, KeyInTheWrongSection) {
 TEST(ScenarioErrors, UnknownKeyFarFromAnyListsTheValidOnes) {
   const std::string text = with("5trigger", "[trigger]\nwhatever = 1\n");
   EXPECT_THAT(error_of(text), HasSubstr("unknown key 'trigger.whatever'; [trigger] takes: kind, "
-                                        "phreatic_depth_m, bond_strength_factor, ramp_s"));
+                                        "phreatic_depth_m, bond_strength_factor, seepage_in_debris, ramp_s"));
 }
 
 TEST(ScenarioErrors, UnknownSection) {
