@@ -173,6 +173,31 @@ TEST(PoreWater, ForcesOnAFreeDisk) {
   EXPECT_NEAR(moving.particles().fy[0], fb + 0.8 * fi, 1e-12 * fb);
 }
 
+// Saturated debris above the phreatic surface (seepage_below_surface_only): buoyancy
+// rho_w V g but no seepage, while a disk below the surface keeps both (same forces to
+// round-off as ForcesOnAFreeDisk).
+TEST(PoreWater, DebrisAboveTheSurfaceFeelsBuoyancyOnly) {
+  const double r = 0.1, v = kPi * r * r;
+  const double th = deg(30.0);
+  PoreWater w;
+  w.saturated_all = true;
+  w.seepage_below_surface_only = true;
+  w.surface_x_m = {0.0, 10.0};
+  w.surface_y_m = {10.0, 10.0 - 10.0 * std::tan(th)};
+  Particles p;
+  p.add(5.0, 0.0, r, kRhoS);  // below the sloping surface
+  p.add(5.0, 9.0, r, kRhoS);  // above it: debris that ran out over the ground
+  Simulation sim(p, Walls{}, table_of(linear_material(1e7, 0.5)), Settings{});
+  sim.set_pore_water(w);
+  sim.prepare();
+  const double fb = kRhoW * v * kG, fs = kRhoW * kG * std::sin(th) * v;
+  const std::size_t below = index_of(sim, 0), above = index_of(sim, 1);
+  EXPECT_NEAR(sim.particles().fx[below], fs * std::cos(th), 1e-12 * fb);
+  EXPECT_NEAR(sim.particles().fy[below], fb - fs * std::sin(th), 1e-12 * fb);
+  EXPECT_EQ(sim.particles().fx[above], 0.0);
+  EXPECT_NEAR(sim.particles().fy[above], fb, 1e-12 * fb);
+}
+
 // Bad descriptions are refused with a message that names the field.
 TEST(PoreWater, RefusesBadInput) {
   Particles p;
