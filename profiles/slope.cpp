@@ -228,7 +228,8 @@ SettledSlope settle(PackedSlope& slope, const core::MaterialTable& materials,
   sim.set_local_damping(run_damping);
   rep.bonds_intact = sim.bonds().size();
   for (const core::BondBreak& b : sim.bond_breaks()) (b.mode == 1 ? rep.breaks_tension : rep.breaks_shear) += 1;
-  rep.stands = rep.converged && rep.true_displacement_m < rep.true_limit_m &&
+  rep.stands = rep.converged && rep.max_displacement_m < rep.true_limit_m &&
+               rep.true_displacement_m < rep.true_limit_m &&
                rep.hold_displacement_m >= 0.0 && rep.hold_displacement_m < rep.hold_limit_m;
   out.report = rep;
   return out;

@@ -80,8 +80,11 @@ struct SettleOptions {
   /// the soil of a slope that has stood for years carries its weight, instead of rolling
   /// down a 40 degree slope before any bond exists (PFC practice: bring the packing to
   /// equilibrium, then install the bonds). 0 = settle as the true material.
+  /// Rolling friction mu_r holds a disk up to a slope of about atan(mu_r): 1.0 holds 45
+  /// degrees, above Malin's steepest 40; 0.5 (27 degrees, the first default) let the disks
+  /// of a one-disk layer roll 60 m off the 40 degree stretch while settling.
   double holding_fric = 1.0;
-  double holding_rr_fric = 0.5;
+  double holding_rr_fric = 1.0;
   /// Settled when kinetic energy < kinetic_fraction * M g h, with M the total mass, g the
   /// gravity magnitude and h the body's mean vertical thickness (area / length): the
   /// potential-energy scale of the layer collapsing onto its base. 1e-9, not 1e-6: for
@@ -110,8 +113,8 @@ struct SettleOptions {
   double hold_local_damping = 0.7;
   /// Before the hold, the packing settles again as the true material (same damping and
   /// criterion), since a packing held by rolling resistance and high friction rearranges a
-  /// little without them. Largest displacement allowed in that stage for the slope to count
-  /// as standing [m]; <= 0: twice the body's mean vertical thickness. A loose layer compacts
+  /// little without them. Largest displacement allowed in that stage, and in the held one,
+  /// for the slope to count as standing [m]; <= 0: twice the body's mean vertical thickness. A loose layer compacts
   /// by about its thickness (disks drop into gaps, the layer shortens against its toe:
   /// 2.1 m on the 1.6 m Malin bench, tests/profiles/test_slope.cpp); a slope that fails
   /// slides tens of metres or never comes to rest. The stage stops as soon as a disk has
@@ -131,8 +134,8 @@ struct SettleReport {
   double time_s = 0.0;              ///< simulated settling time, both stages [s]
   double kinetic_J = 0.0;           ///< at the end of settling [J per m of width]
   double threshold_J = 0.0;         ///< kinetic_fraction * M g h [J per m]
-  /// Largest displacement while settling as the holding material [m]: it compacts the packing
-  /// (on a long steep stretch the compaction adds up downslope); not a failure criterion.
+  /// Largest displacement while settling as the holding material [m]; compared with
+  /// true_limit_m too: a packing that loses disks while held has not stood.
   double max_displacement_m = 0.0;
   std::uint32_t max_displacement_id = 0;
   double hold_displacement_m = -1.0;  ///< largest displacement during the hold [m]; -1: not held

@@ -203,8 +203,9 @@ std::vector<SectionSpec> build() {
     {.key = "run.settle_fric", .kind = K::Number, .default_value = 1.0, .min = ge(0),
      .description = "friction coefficient of the settling material that holds the packed slope "
                     "while it takes up its weight (then the true material takes over)"},
-    {.key = "run.settle_rr_fric", .kind = K::Number, .default_value = 0.5, .min = ge(0),
-     .description = "rolling friction of the settling material (disks on a slope roll without it)"},
+    {.key = "run.settle_rr_fric", .kind = K::Number, .default_value = 1.0, .min = ge(0),
+     .description = "rolling friction of the settling material (disks on a slope roll without it; "
+                    "mu_r holds a disk up to about atan(mu_r), 45 degrees for 1)"},
     {.key = "run.dry_hold_s", .unit = "s", .kind = K::Number, .default_value = 1.0, .min = ge(0),
      .description = "after bonding, the dry slope is held this long before the trigger to "
                     "check that it stands"},
