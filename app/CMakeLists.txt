@@ -13,6 +13,7 @@ add_library(runout_app STATIC
   cmd_map.cpp
   cmd_prepare.cpp
   cmd_run.cpp
+  cmd_study.cpp
   cmd_transect.cpp
   cmd_validate.cpp
   lammps_data.cpp
@@ -25,6 +26,9 @@ add_library(runout_app STATIC
   run/run_transect.cpp
   run/transect_setup.cpp
   run/trigger.cpp
+  study/study.cpp
+  study/study_plot.cpp
+  study/vary.cpp
 )
 add_library(runout::app ALIAS runout_app)
 target_link_libraries(runout_app PUBLIC runout::core runout::profiles runout::options CLI11::CLI11

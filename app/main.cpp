@@ -11,6 +11,7 @@
 #include "app/cmd_map.hpp"
 #include "app/cmd_prepare.hpp"
 #include "app/cmd_run.hpp"
+#include "app/cmd_study.hpp"
 #include "app/cmd_transect.hpp"
 #include "app/cmd_validate.hpp"
 #include "core/error.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   runout::app::add_map_command(app);
   runout::app::add_prepare_command(app);
   runout::app::add_run_command(app);
+  runout::app::add_study_command(app);
   runout::app::add_transect_command(app);
   runout::app::add_validate_command(app);
   try {
