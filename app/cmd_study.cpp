@@ -71,7 +71,7 @@ std::string folder_of(const std::vector<study::Setting>& settings, bool full_key
 std::string label_of(const std::vector<study::Setting>& settings, bool full_keys) {
   std::vector<std::string> parts;
   for (const auto& s : settings) parts.push_back((full_keys ? s.key : leaf_of(s.key)) + "=" + s.value);
-  return fmt::format("{}", fmt::join(parts, ", "));
+  return fmt::format("{}", fmt::join(parts, " "));
 }
 
 // The transect's folder holds a finished result with these inputs (as `runout run
@@ -338,8 +338,9 @@ void add_study_command(CLI::App& app) {
       "order with --zip. Each variant runs into DIR/<variant>/<transect>/; a finished one with the\n"
       "same inputs is reused. The reference is the variant with the smallest value of the first\n"
       "key (the finest), unless --reference N. An output is within tolerance when its error is at\n"
-      "most max(F x the reference's value, one particle diameter for lengths or the record\n"
-      "interval for times); the knee is the cheapest variant with every output within tolerance.");
+      "most max(F x the reference's value, one mean particle diameter of the reference for\n"
+      "lengths or its record interval for times); the knee is the cheapest variant with every\n"
+      "output within tolerance.");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML; see `runout help scenario`)")
       ->required()
       ->check(CLI::ExistingFile);

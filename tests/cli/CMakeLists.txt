@@ -70,3 +70,11 @@ add_test(NAME cli.run_twice_gives_identical_summary
                  ${CMAKE_CURRENT_BINARY_DIR}/run_twice)
 set_tests_properties(cli.run_twice_gives_identical_summary PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "identical summary")
+# `runout study`: three particle sizes of the tiny scenario; files, one row per variant, the
+# finest as reference with zero errors, reuse by digest, and bad --vary refused up front.
+add_test(NAME cli.study_speed_against_error
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_run.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/study)
+set_tests_properties(cli.study_speed_against_error PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "bad --vary refused")
