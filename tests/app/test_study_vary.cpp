@@ -95,14 +95,22 @@ TEST(StudyVary, ParsesKeysVariedTogether) {
   EXPECT_THROW(parse_vary("a.b"), core::InputError);            // no values
 }
 
-TEST(StudyVary, ShippedScenarioSurvivesTheTomlRoundTrip) {
-  // The study writes every variant through toml++'s serialiser: with no setting the
-  // scenario must read back with every resolved value unchanged.
-  const auto file = source_dir() / "scenarios" / "malin.toml";
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(load_with(text.str(), file, {}, "w").resolved, scenario::load_scenario(file).resolved);
+TEST(StudyVary, ShippedScenariosSurviveTheTomlRoundTrip) {
+  // The study writes every variant through toml++'s serialiser: with no setting each shipped
+  // scenario must read back with every resolved value unchanged (exact equality: a number
+  // that did not round-trip would change a run's digest).
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() / "scenarios")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().string());
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(load_with(text.str(), e.path(), {}, "w").resolved,
+              scenario::load_scenario(e.path()).resolved);
+    ++count;
+  }
+  EXPECT_GE(count, 4);
 }
 
 TEST(StudyProfile, RmseOfAUniformOffsetOnACoarserGrid) {
