@@ -88,8 +88,13 @@ TEST(Scenario, PaperResolutionDiffersOnlyInParticleSizesAndOutput) {
   const Scenario paper = load_shipped("malin-paper.toml");
   EXPECT_EQ(paper.material("malin_field").dmin_m, 0.6);
   EXPECT_EQ(paper.material("malin_field").dmax_m, 1.0);
+  // The trigger's bond weakening is back-analysed per resolution (docs/malin.md: the
+  // smallest weakening tested that fails each packing), so it differs too.
+  EXPECT_EQ(demo.trigger.bond_strength_factor, 0.8);
+  EXPECT_EQ(paper.trigger.bond_strength_factor, 0.6);
   nlohmann::json a = demo.resolved, b = paper.resolved;
   for (auto* j : {&a, &b}) {
+    (*j)["trigger"].erase("bond_strength_factor");
     (*j)["materials"]["malin_field"].erase("dmin_m");
     (*j)["materials"]["malin_field"].erase("dmax_m");
     (*j)["output"].erase("directory");
