@@ -154,6 +154,12 @@ void Recorder::snapshot(const core::Simulation& sim, double t) {
   snaps_.push_back(std::move(s));
 }
 
+std::vector<double> Recorder::bulk_thickness(const core::Particles& p) const {
+  std::vector<double> t;
+  bin(p, [&](std::size_t i) { return p.inv_mass[i] > 0.0; }, t, nullptr, nullptr);
+  return t;
+}
+
 void Recorder::finish(const core::Simulation& sim) {
   const core::Particles& p = sim.particles();
   bin(p, [&](std::size_t i) { return p.inv_mass[i] > 0.0; }, env_.final_thickness_m, nullptr,

@@ -89,6 +89,10 @@ class Recorder {
   [[nodiscard]] const std::vector<double>& y0() const { return y0_; }
   [[nodiscard]] double peak_kinetic_J() const { return peak_ke_; }
 
+  /// Bulk thickness per station bin of the mobile disks of `p` (inv_mass > 0) [m], as the
+  /// envelopes use it.
+  [[nodiscard]] std::vector<double> bulk_thickness(const core::Particles& p) const;
+
   /// Checkpoint state (series, envelopes, snapshots, peak).
   void visit_state(core::StateVisitor& v);
 

@@ -244,7 +244,25 @@ void dataset2(H5::Group& g, const char* name, const std::vector<double>& v, hsiz
 
 std::vector<std::int32_t> ints(const std::vector<int>& v) { return {v.begin(), v.end()}; }
 
-void write_run_h5(const TransectRun& r, const std::filesystem::path& path) {
+// The snapshot fields the scenario asks for (output.fields); position, radius and id are
+// always written.
+struct Fields {
+  bool velocity = false, displacement = false, depth = false, zone = false, grid = false,
+       material = false, kinetic_energy = false;
+  explicit Fields(const std::vector<std::string>& names) {
+    for (const std::string& f : names) {
+      velocity |= f == "velocity";
+      displacement |= f == "displacement";
+      depth |= f == "depth";
+      zone |= f == "zone";
+      grid |= f == "grid";
+      material |= f == "material";
+      kinetic_energy |= f == "kinetic_energy";
+    }
+  }
+};
+
+void write_run_h5(const TransectRun& r, const std::filesystem::path& path, const Fields& want) {
   const Recorder& rec = *r.recorder;
   const auto F64 = H5::PredType::IEEE_F64LE;
   const auto D = H5::PredType::NATIVE_DOUBLE;
@@ -292,8 +310,12 @@ void write_run_h5(const TransectRun& r, const std::filesystem::path& path) {
         H5::Group g2 = sn.createGroup(fmt::format("{:04d}", k));
         io::h5::put_scalar(g2, "time_s", F64, D, p.time_s);
         const std::size_t n = p.x.size();
-        std::vector<double> xyz(3 * n), vel(3 * n), speed(n), disp(n);
+        std::vector<double> xyz(3 * n), vel(3 * n), speed(n), disp(n), ke(n);
         for (std::size_t i = 0; i < n; ++i) {
+          // 0.5 m v^2 + 0.5 I omega^2, I = 0.5 m r^2 (disk of unit thickness) [J per m]
+          const double m = r.slope.particles.mass[i];
+          ke[i] = 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
+                  0.25 * m * p.radius[i] * p.radius[i] * p.omega[i] * p.omega[i];
           xyz[3 * i] = p.x[i];
           xyz[3 * i + 1] = p.y[i];
           xyz[3 * i + 2] = 0.0;
@@ -304,22 +326,49 @@ void write_run_h5(const TransectRun& r, const std::filesystem::path& path) {
           disp[i] = std::hypot(p.x[i] - rec.x0()[i], p.y[i] - rec.y0()[i]);
         }
         dataset2(g2, "position", xyz, 3, "m", "x (station), y (elevation), 0");
-        dataset2(g2, "velocity", vel, 3, "m/s", "vx, vy, 0");
-        dataset(g2, "speed", speed, F64, D, "m/s", "|v|");
-        dataset(g2, "displacement", disp, F64, D, "m", "distance from the position at the trigger");
-        dataset(g2, "spin", p.omega, F64, D, "rad/s", "angular velocity, counter-clockwise");
         dataset(g2, "radius", p.radius, F64, D, "m", "disk radius");
         dataset(g2, "id", p.id, H5::PredType::STD_U32LE, H5::PredType::NATIVE_UINT32, "1", "particle id");
-        dataset(g2, "zone", zone, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "inclination zone of origin; 0 = fixed base");
-        dataset(g2, "grid_column", col, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "initial grid column (paper Fig. 4)");
-        dataset(g2, "grid_row", row, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "initial grid row");
-        dataset(g2, "layer", layer, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "0 source, 1 erodible bed, 2 fixed base");
+        if (want.velocity) {
+          dataset2(g2, "velocity", vel, 3, "m/s", "vx, vy, 0");
+          dataset(g2, "speed", speed, F64, D, "m/s", "|v|");
+          dataset(g2, "spin", p.omega, F64, D, "rad/s", "angular velocity, counter-clockwise");
+        }
+        if (want.displacement)
+          dataset(g2, "displacement", disp, F64, D, "m", "distance from the position at the trigger");
+        if (want.kinetic_energy)
+          dataset(g2, "kinetic_energy", ke, F64, D, "J", "0.5 m v^2 + 0.5 I omega^2 per m of width");
+        if (want.zone) {
+          dataset(g2, "zone", zone, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "inclination zone of origin; 0 = fixed base");
+          dataset(g2, "layer", layer, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "0 source, 1 erodible bed, 2 fixed base");
+        }
+        if (want.grid) {
+          dataset(g2, "grid_column", col, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "initial grid column (paper Fig. 4)");
+          dataset(g2, "grid_row", row, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "initial grid row");
+        }
+        if (want.material) {
+          const std::vector<std::int32_t> mat(r.slope.particles.material.begin(), r.slope.particles.material.end());
+          dataset(g2, "material", mat, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, "1", "material index");
+        }
+        if (want.depth) {
+          // Per station: bulk thickness of the mobile disks at this time and its change since
+          // the trigger (the deposit depth convention of envelopes.csv, at this time).
+          core::Particles q = r.slope.particles;  // by id: masses and which disks are fixed
+          q.x = p.x;
+          q.y = p.y;
+          const std::vector<double> th = rec.bulk_thickness(q);
+          std::vector<double> change(th.size());
+          for (std::size_t b = 0; b < th.size(); ++b) change[b] = th[b] - rec.envelopes().initial_thickness_m[b];
+          dataset(g2, "station_m", rec.envelopes().station_m, F64, D, "m", "station bin centres");
+          dataset(g2, "bulk_thickness_m", th, F64, D, "m", "bulk thickness of mobile soil per station");
+          dataset(g2, "depth_change_m", change, F64, D, "m", "bulk thickness minus that at the trigger (deposit > 0, erosion < 0)");
+        }
       }
     }
   });
 }
 
-void write_xdmf(const TransectRun& r, const std::filesystem::path& path, const std::string& h5name) {
+void write_xdmf(const TransectRun& r, const std::filesystem::path& path, const std::string& h5name,
+                const Fields& want) {
   const Recorder& rec = *r.recorder;
   app::write_atomically(path, [&](std::ostream& f) {
     f << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
@@ -339,15 +388,23 @@ void write_xdmf(const TransectRun& r, const std::filesystem::path& path, const s
           << "<DataItem Dimensions=\"" << n << (cols > 1 ? " 3" : "") << "\" NumberType=\"" << num
           << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << g << name << "</DataItem></Attribute>\n";
       };
-      attr("velocity", "Vector", "Float", 8, 3);
-      attr("speed", "Scalar", "Float", 8, 1);
-      attr("displacement", "Scalar", "Float", 8, 1);
-      attr("spin", "Scalar", "Float", 8, 1);
       attr("radius", "Scalar", "Float", 8, 1);
-      attr("zone", "Scalar", "Int", 4, 1);
-      attr("grid_column", "Scalar", "Int", 4, 1);
-      attr("grid_row", "Scalar", "Int", 4, 1);
-      attr("layer", "Scalar", "Int", 4, 1);
+      if (want.velocity) {
+        attr("velocity", "Vector", "Float", 8, 3);
+        attr("speed", "Scalar", "Float", 8, 1);
+        attr("spin", "Scalar", "Float", 8, 1);
+      }
+      if (want.displacement) attr("displacement", "Scalar", "Float", 8, 1);
+      if (want.kinetic_energy) attr("kinetic_energy", "Scalar", "Float", 8, 1);
+      if (want.zone) {
+        attr("zone", "Scalar", "Int", 4, 1);
+        attr("layer", "Scalar", "Int", 4, 1);
+      }
+      if (want.grid) {
+        attr("grid_column", "Scalar", "Int", 4, 1);
+        attr("grid_row", "Scalar", "Int", 4, 1);
+      }
+      if (want.material) attr("material", "Scalar", "Int", 4, 1);
       f << "   </Grid>\n";
     }
     f << "  </Grid>\n </Domain>\n</Xdmf>\n";
@@ -361,8 +418,9 @@ nlohmann::json write_transect_outputs(const scenario::Scenario& sc, const Transe
   app::make_output_dir(dir);
   write_envelopes_csv(sc, r, dir / "envelopes.csv");
   write_series_csv(r, dir / "series.csv");
-  write_run_h5(r, dir / "run.h5");
-  write_xdmf(r, dir / "run.xdmf", "run.h5");
+  const Fields want(sc.output.fields);
+  write_run_h5(r, dir / "run.h5", want);
+  write_xdmf(r, dir / "run.xdmf", "run.h5", want);
   const std::vector<std::string> figures = write_run_figures(sc, r, dir);
   nlohmann::json j = transect_summary(sc, r);
   j["digest"] = run_digest(sc, r.id);

@@ -234,12 +234,11 @@ std::vector<SectionSpec> build() {
     {.key = "output.fields", .kind = K::StringArray,
      .default_value = Texts{"velocity", "displacement", "depth"},
      .allowed = {"velocity", "displacement", "depth", "zone", "grid", "material",
-                 "kinetic_energy", "contact_force"},
-     .min_items = 1, .description = "per-particle and per-station fields in each snapshot "
-                                    "(not a selection yet: run.h5 snapshots hold position, "
-                                    "velocity, speed, displacement, spin, radius and the tags "
-                                    "whatever is listed; material, kinetic_energy and "
-                                    "contact_force are not written)"},
+                 "kinetic_energy"},
+     .min_items = 1, .description = "fields of each run.h5 snapshot besides position, radius and "
+                                    "id: velocity (with speed and spin), displacement, depth (per "
+                                    "station: bulk thickness and its change), zone (with layer), "
+                                    "grid (initial cell), material, kinetic_energy"},
     {.key = "output.record_every_s", .unit = "s", .kind = K::Number, .default_value = 0.1,
      .min = gt(0), .description = "simulated time between records of the time series and the "
                                   "along-station envelopes"},

@@ -1,5 +1,6 @@
 add_executable(runout_cli_tests test_lammps_data.cpp test_limits.cpp test_run_figures.cpp)
-target_link_libraries(runout_cli_tests PRIVATE runout::app GTest::gtest_main)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+target_link_libraries(runout_cli_tests PRIVATE runout::app HDF5::HDF5 GTest::gtest_main)
 # test_run_figures.cpp runs the runout executable on a tiny scenario (tests/cli/data).
 add_dependencies(runout_cli_tests runout)
 target_compile_definitions(runout_cli_tests PRIVATE

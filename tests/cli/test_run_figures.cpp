@@ -13,7 +13,9 @@
 #include <set>
 #include <string>
 
+#include <H5Cpp.h>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace {
 
@@ -101,3 +103,53 @@ TEST(RunFigures, TinyRunWritesTheFourFigures) {
 }
 
 }  // namespace
+
+namespace {
+bool has_dataset(H5::Group& g, const char* name) { return H5Lexists(g.getId(), name, H5P_DEFAULT) > 0; }
+std::vector<double> read_doubles(H5::Group& g, const char* name) {
+  H5::DataSet ds = g.openDataSet(name);
+  std::vector<double> v(static_cast<std::size_t>(ds.getSpace().getSimpleExtentNpoints()));
+  ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+  return v;
+}
+}  // namespace
+
+// output.fields selects the snapshot fields of run.h5 (position, radius and id always).
+// With zone, kinetic_energy and depth: those are there, velocity and displacement are not;
+// the per-particle kinetic energies of the snapshot at the trigger add up to the series'
+// kinetic energy at t = 0 (the same state), and the depth change at the trigger is zero.
+TEST(RunH5, SnapshotsHoldTheSelectedFields) {
+  const fs::path out = fs::path(::testing::TempDir()) / "runout_run_fields";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ifstream in(RUNOUT_TINY_RUN);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "[output]\n";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + key.size(), "fields = [\"zone\", \"kinetic_energy\", \"depth\"]\n");
+  // The profile CSV is named relative to the scenario: point the copy at the original.
+  const std::string csv = "csv = \"tiny_run_slope.csv\"";
+  const auto c = text.find(csv);
+  ASSERT_NE(c, std::string::npos);
+  text.replace(c, csv.size(), "csv = \"" + (fs::path(RUNOUT_TINY_RUN).parent_path() / "tiny_run_slope.csv").string() + "\"");
+  const fs::path scenario = out / "tiny_run_fields.toml";
+  { std::ofstream(scenario) << text; }
+  const std::string cmd = std::string("\"") + RUNOUT_EXE + "\" run \"" + scenario.string() +
+                          "\" --out \"" + (out / "run").string() + "\" --quiet --threads 1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  H5::H5File f((out / "run" / "tiny" / "run.h5").string(), H5F_ACC_RDONLY);
+  H5::Group s0 = f.openGroup("snapshots/0000");
+  for (const char* name : {"position", "radius", "id", "zone", "layer", "kinetic_energy",
+                           "station_m", "bulk_thickness_m", "depth_change_m"})
+    EXPECT_TRUE(has_dataset(s0, name)) << name;
+  for (const char* name : {"velocity", "speed", "spin", "displacement", "grid_column", "material"})
+    EXPECT_FALSE(has_dataset(s0, name)) << name;
+  double ke = 0.0;
+  for (double e : read_doubles(s0, "kinetic_energy")) ke += e;
+  H5::Group se = f.openGroup("series");
+  const double ke0 = read_doubles(se, "ke_translational_J").at(0) + read_doubles(se, "ke_rotational_J").at(0);
+  // Same state, summed in another order: round-off only.
+  EXPECT_NEAR(ke, ke0, 1e-9 * ke0 + 1e-12);
+  for (double d : read_doubles(s0, "depth_change_m")) EXPECT_NEAR(d, 0.0, 1e-12);
+}
