@@ -196,6 +196,8 @@ int run_prepare(const PrepareOptions& cli) {
                         {"simulated_s", r.time_s}, {"kinetic_J", r.kinetic_J},
                         {"threshold_J", r.threshold_J},
                         {"max_displacement_m", r.max_displacement_m},
+                        {"true_material_max_displacement_m", r.true_displacement_m},
+                        {"displacement_limit_m", r.true_limit_m},
                         {"hold_displacement_m", r.hold_displacement_m},
                         {"hold_limit_m", r.hold_limit_m},
                         {"holding_material", {{"fric_at_least", st.holding_fric},

@@ -66,6 +66,8 @@ nlohmann::json transect_summary(const scenario::Scenario& sc, const TransectRun&
   j["settle"] = {{"converged", r.settle.converged}, {"steps", r.settle.steps},
                  {"max_displacement_m", r.settle.max_displacement_m},
                  {"max_displacement_from_station_m", r.settle_worst_from_m},
+                 {"true_material_max_displacement_m", r.settle.true_displacement_m},
+                 {"displacement_limit_m", r.settle.true_limit_m},
                  {"holding_material", {{"fric_at_least", r.settle_holding_fric},
                                        {"rr_fric_at_least", r.settle_holding_rr_fric}}},
                  {"bonds_installed_after_settling", r.bonds_installed},

@@ -170,6 +170,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
                  {"settle_steps", static_cast<double>(r.settle.steps)},
                  {"settle_max_displacement_m", r.settle.max_displacement_m},
                  {"dry_hold_limit_m", r.dry_hold_limit_m},
+                 {"settle_true_displacement_m", r.settle.true_displacement_m},
+                 {"settle_true_limit_m", r.settle.true_limit_m},
                  {"settle_worst_from_m", r.settle_worst_from_m},
                  {"t_trigger_s", sim.time()}};
   } else {
@@ -188,6 +190,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
     r.settle.steps = static_cast<std::uint64_t>(h.numbers["settle_steps"]);
     r.settle.max_displacement_m = h.numbers["settle_max_displacement_m"];
     r.dry_hold_limit_m = h.numbers["dry_hold_limit_m"];
+    r.settle.true_displacement_m = h.numbers["settle_true_displacement_m"];
+    r.settle.true_limit_m = h.numbers["settle_true_limit_m"];
     r.settle_worst_from_m = h.numbers["settle_worst_from_m"];
   }
   const double prior_wall_s = r.resumed ? header->settle_wall_s : 0.0;
