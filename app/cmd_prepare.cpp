@@ -204,7 +204,7 @@ int run_prepare(const PrepareOptions& cli) {
                                               {"rr_fric_at_least", st.holding_rr_fric}}},
                         {"bonds_installed", r.bonds_installed},
                         {"bonds_intact", r.bonds_intact},
-                        {"hold_bond_breaks", {{"tension", r.breaks_tension}, {"shear", r.breaks_shear}}},
+                        {"bond_breaks_after_bonding", {{"tension", r.breaks_tension}, {"shear", r.breaks_shear}}},
                         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()}};
   }
 

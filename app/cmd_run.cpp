@@ -83,18 +83,6 @@ class ProgressSink {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// A finished transect folder with the same digest is reused by --resume.
-bool finished_with(const std::filesystem::path& dir, const std::string& digest, nlohmann::json& j) {
-  std::ifstream in(dir / "transect.json");
-  if (!in) return false;
-  try {
-    in >> j;
-  } catch (const std::exception&) {
-    return false;
-  }
-  return j.value("digest", "") == digest;
-}
-
 int run_all(const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const scenario::Scenario sc = scenario::load_scenario(o.scenario);
@@ -122,7 +110,7 @@ int run_all(const RunOptions& o) {
   for (const run::TransectInput& in : inputs) {
     const std::filesystem::path dir = out / in.id;
     nlohmann::json done;
-    if (o.resume && finished_with(dir, run::run_digest(sc, in.id), done)) {
+    if (o.resume && run::finished_with(dir, run::run_digest(sc, in.id), done)) {
       std::cerr << in.id << ": finished earlier, reused\n";
       summary["transects"].push_back(done);
       continue;
@@ -199,14 +187,14 @@ EnsureTransectResults run_missing_transects(const std::string& scenario_file,
     const std::filesystem::path dir = out / t.id;
     const bool given = std::filesystem::exists(dir / "envelopes.csv", ec) &&
                        !std::filesystem::exists(dir / "transect.json", ec);
-    if (!given && !finished_with(dir, run::run_digest(*sc, t.id), done)) to_run.push_back(t);
+    if (!given && !run::finished_with(dir, run::run_digest(*sc, t.id), done)) to_run.push_back(t);
   }
   check_run_limits(*sc, to_run);
   auto sink = std::make_shared<ProgressSink>(false);
   return [sc, inputs, sink, out](const std::string& id) {
     const std::filesystem::path dir = out / id;
     nlohmann::json done;
-    if (finished_with(dir, run::run_digest(*sc, id), done)) return dir / "envelopes.csv";
+    if (run::finished_with(dir, run::run_digest(*sc, id), done)) return dir / "envelopes.csv";
     // Envelopes made elsewhere (no transect.json beside them) are taken as given.
     std::error_code ec;
     if (std::filesystem::exists(dir / "envelopes.csv", ec) &&

@@ -74,18 +74,10 @@ std::string label_of(const std::vector<study::Setting>& settings, bool full_keys
   return fmt::format("{}", fmt::join(parts, " "));
 }
 
-// The transect's folder holds a finished result with these inputs (as `runout run
-// --resume` and `runout map` decide it: transect.json with the same digest).
+// The transect's folder holds a finished result with these inputs (run::finished_with).
 bool finished_with(const std::filesystem::path& dir, const std::string& digest) {
-  std::ifstream in(dir / "transect.json");
-  if (!in) return false;
-  try {
-    nlohmann::json j;
-    in >> j;
-    return j.value("digest", "") == digest;
-  } catch (const std::exception&) {
-    return false;
-  }
+  nlohmann::json j;
+  return run::finished_with(dir, digest, j);
 }
 
 struct Planned {

@@ -809,7 +809,6 @@ void Simulation::set_friction(MaterialTable materials) {
     Material a = mat_[m], b = materials[m];
     a.fric = b.fric = 0.0;
     a.rr_fric = b.rr_fric = 0.0;
-    a.name = b.name;
     const bool same = a.density == b.density && a.emod == b.emod && a.kratio == b.kratio &&
                       a.dp_nratio == b.dp_nratio && a.dp_sratio == b.dp_sratio && a.kn == b.kn &&
                       a.kt == b.kt && a.gamma_n == b.gamma_n && a.gamma_t == b.gamma_t &&

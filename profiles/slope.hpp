@@ -143,7 +143,9 @@ struct SettleReport {
   double hold_kinetic_J = 0.0;        ///< at the end of the hold [J per m]
   std::size_t bonds_installed = 0;
   std::size_t bonds_intact = 0;       ///< at the end of the hold
-  std::size_t breaks_tension = 0;     ///< bonds broken in tension during the hold
+  /// Bonds broken in tension after they were installed (settling as the true material and
+  /// the hold).
+  std::size_t breaks_tension = 0;
   std::size_t breaks_shear = 0;       ///< ... and in shear
 };
 

@@ -68,11 +68,11 @@ nlohmann::json transect_summary(const scenario::Scenario& sc, const TransectRun&
                  {"max_displacement_from_station_m", r.settle_worst_from_m},
                  {"true_material_max_displacement_m", r.settle.true_displacement_m},
                  {"displacement_limit_m", r.settle.true_limit_m},
-                 {"holding_material", {{"fric_at_least", r.settle_holding_fric},
-                                       {"rr_fric_at_least", r.settle_holding_rr_fric}}},
-                 {"bonds_installed_after_settling", r.bonds_installed},
-                 {"dry_hold_displacement_m", r.dry_hold_displacement_m},
-                 {"dry_hold_limit_m", r.dry_hold_limit_m}, {"stands_dry", r.stands_dry}};
+                 {"holding_material", {{"fric_at_least", sc.run.settle_fric},
+                                       {"rr_fric_at_least", sc.run.settle_rr_fric}}},
+                 {"bonds_installed_after_settling", r.settle.bonds_installed},
+                 {"dry_hold_displacement_m", r.settle.hold_displacement_m},
+                 {"dry_hold_limit_m", r.settle.hold_limit_m}, {"stands_dry", r.settle.stands}};
   j["left_domain"] = {{"particles", r.escaped}, {"kinetic_energy_J", r.escaped_kinetic_J},
                       {"note", "disks that passed an end wall or fell through the terrain are "
                                "frozen where they left (absorbing boundary)"}};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -57,6 +58,18 @@ double freeze_escaped(core::Simulation& sim, double x_begin, double x_end, doubl
 constexpr std::uint64_t kQuietRecords = 5;
 
 }  // namespace
+
+bool finished_with(const std::filesystem::path& dir, const std::string& digest,
+                   nlohmann::json& transect) {
+  std::ifstream in(dir / "transect.json");
+  if (!in) return false;
+  try {
+    in >> transect;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return transect.value("digest", "") == digest;
+}
 
 std::string run_digest(const scenario::Scenario& sc, const std::string& transect_id) {
   nlohmann::json j = sc.resolved;
@@ -114,17 +127,14 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   // (friction run.settle_fric, rolling friction run.settle_rr_fric), as a slope that has
   // stood for years carries its weight; then the true material takes over, its bonds
   // installed stress-free on the settled packing (paper Table 3 gap; PFC practice: bring
-  // the packing to equilibrium, then bond it), and a dry hold with the run's damping shows
-  // whether the slope stands with its own strength before any trigger.
-  const bool bonded = su.bond_gap_m > 0.0;
+  // the packing to equilibrium, then bond it), and a quasi-static dry hold shows whether the
+  // slope stands with its own strength before any trigger.
   profiles::SettleOptions so = su.settle;
   so.settings = st;
-  so.bond_gap_m = bonded ? su.bond_gap_m : 0.0;
+  so.bond_gap_m = su.bond_gap_m;
   so.hold_time_s = sc.run.dry_hold_s;
   so.holding_fric = sc.run.settle_fric;
   so.holding_rr_fric = sc.run.settle_rr_fric;
-  r.settle_holding_fric = so.holding_fric;
-  r.settle_holding_rr_fric = so.holding_rr_fric;
   const std::vector<double> packed_x = r.slope.particles.x;  // by id
   if (!r.resumed) report("settling", 0.0, 0.0, -1.0);
   profiles::SettledSlope settled =
@@ -135,9 +145,6 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   core::Simulation& sim = settled.sim;
   if (!r.resumed) {
     r.settle = settled.report;
-    r.bonds_installed = r.settle.bonds_installed;
-    r.dry_hold_displacement_m = r.settle.hold_displacement_m;
-    r.dry_hold_limit_m = r.settle.hold_limit_m;
     r.settle_worst_from_m = packed_x.at(r.settle.max_displacement_id);
     // The pre-trigger state, by id, for the figures.
     const core::Particles& p = sim.particles();
@@ -145,7 +152,6 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
       r.slope.particles.x[p.id[i]] = p.x[i];
       r.slope.particles.y[p.id[i]] = p.y[i];
     }
-    r.stands_dry = r.settle.stands;
   }
 
   RecorderOptions ro;
@@ -163,13 +169,13 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   if (!r.resumed) {
     r.recorder.emplace(ro, r.slope.ground, sim.particles());
     h.digest = digest;
-    h.numbers = {{"bonds_installed", static_cast<double>(r.bonds_installed)},
-                 {"dry_hold_displacement_m", r.dry_hold_displacement_m},
-                 {"stands_dry", r.stands_dry ? 1.0 : 0.0},
+    h.numbers = {{"bonds_installed", static_cast<double>(r.settle.bonds_installed)},
+                 {"dry_hold_displacement_m", r.settle.hold_displacement_m},
+                 {"stands_dry", r.settle.stands ? 1.0 : 0.0},
                  {"settle_converged", r.settle.converged ? 1.0 : 0.0},
                  {"settle_steps", static_cast<double>(r.settle.steps)},
                  {"settle_max_displacement_m", r.settle.max_displacement_m},
-                 {"dry_hold_limit_m", r.dry_hold_limit_m},
+                 {"dry_hold_limit_m", r.settle.hold_limit_m},
                  {"settle_true_displacement_m", r.settle.true_displacement_m},
                  {"settle_true_limit_m", r.settle.true_limit_m},
                  {"settle_worst_from_m", r.settle_worst_from_m},
@@ -183,13 +189,13 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
     });
     r.slope.particles.x = r.recorder->x0();  // the pre-trigger state, by id
     r.slope.particles.y = r.recorder->y0();
-    r.bonds_installed = static_cast<std::size_t>(h.numbers["bonds_installed"]);
-    r.dry_hold_displacement_m = h.numbers["dry_hold_displacement_m"];
-    r.stands_dry = h.numbers["stands_dry"] != 0.0;
+    r.settle.bonds_installed = static_cast<std::size_t>(h.numbers["bonds_installed"]);
+    r.settle.hold_displacement_m = h.numbers["dry_hold_displacement_m"];
+    r.settle.stands = h.numbers["stands_dry"] != 0.0;
     r.settle.converged = h.numbers["settle_converged"] != 0.0;
     r.settle.steps = static_cast<std::uint64_t>(h.numbers["settle_steps"]);
     r.settle.max_displacement_m = h.numbers["settle_max_displacement_m"];
-    r.dry_hold_limit_m = h.numbers["dry_hold_limit_m"];
+    r.settle.hold_limit_m = h.numbers["dry_hold_limit_m"];
     r.settle.true_displacement_m = h.numbers["settle_true_displacement_m"];
     r.settle.true_limit_m = h.numbers["settle_true_limit_m"];
     r.settle_worst_from_m = h.numbers["settle_worst_from_m"];

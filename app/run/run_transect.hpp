@@ -40,14 +40,10 @@ struct TransectRun {
   TransectInput input;
   TransectSetup setup;
   profiles::PackedSlope slope;       ///< as packed; particles as settled (pre-trigger)
-  profiles::SettleReport settle;     ///< settling (zeros when resumed past it)
+  /// Settling, bonding and the dry hold (profiles::settle); when resumed, the fields the
+  /// outputs use, from the checkpoint header.
+  profiles::SettleReport settle;
   double settle_worst_from_m = 0.0;  ///< packed station of the disk that moved most while settling [m]
-  double settle_holding_fric = 0.0;     ///< the holding material's friction floor while settling
-  double settle_holding_rr_fric = 0.0;  ///< and its rolling friction floor
-  std::size_t bonds_installed = 0;      ///< on the settled packing
-  double dry_hold_displacement_m = -1.0;  ///< largest displacement during the dry hold [m]
-  double dry_hold_limit_m = 0.0;
-  bool stands_dry = false;
   std::string trigger;               ///< what the trigger did
   std::optional<Recorder> recorder;
   std::uint64_t steps = 0;           ///< after the trigger
@@ -67,6 +63,12 @@ struct TransectRun {
 /// options, the transect id and the code's source revision): a checkpoint or a finished
 /// result with another digest is not reused.
 std::string run_digest(const scenario::Scenario& sc, const std::string& transect_id);
+
+/// The transect folder `dir` holds a finished result with these inputs: its transect.json
+/// (read into `transect`) carries `digest` (`runout run --resume`, `runout map` and
+/// `runout study` reuse such a result instead of running the transect again).
+bool finished_with(const std::filesystem::path& dir, const std::string& digest,
+                   nlohmann::json& transect);
 
 /// Runs one transect; `dir` is its own folder (checkpoint.h5 lives there). Throws on bad
 /// input (the message names the scenario and transect) or a kernel refusal.

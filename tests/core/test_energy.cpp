@@ -136,10 +136,16 @@ TEST(Energy, BalanceClosesAcrossAFrictionChange) {
   Material soft = held;
   soft.fric = 0.3;
   soft.rr_fric = 0.0;
-  const double rolling_before = sim.energy().dissipated_rolling;
+  const Energy before = sim.energy();
   sim.set_friction(table_of(soft));
+  const Energy after = sim.energy();
   EXPECT_FALSE(sim.materials().any_rolling());
-  EXPECT_GE(sim.energy().dissipated_rolling, rolling_before);  // released, never taken back
+  // The change itself moves the stored rolling spring energy into rolling dissipation and
+  // nothing else: the balance is unchanged to round-off.
+  const double released = before.strain - after.strain;
+  ASSERT_GT(released, 0.0) << "the settled packing carries rolling moments";
+  EXPECT_NEAR(after.dissipated_rolling - before.dissipated_rolling, released, 1e-12 * std::abs(e0) + 1e-12);
+  EXPECT_NEAR(after.balance(), before.balance(), 1e-12 * std::abs(e0) + 1e-12);
   sim.run(20000);
   const Energy e = sim.energy();
   ASSERT_GT(e.dissipated(), 0.0);
