@@ -11,6 +11,7 @@ option(RUNOUT_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(RUNOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RUNOUT_BUILD_TESTS "Build the test suite" ON)
 option(RUNOUT_BUILD_BENCH "Build the micro-benchmarks in bench/" ON)
+option(RUNOUT_MPI "Build with MPI (Open MPI, if found) for transect batches over ranks" ON)
 option(RUNOUT_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; preset 'fuzz')" OFF)
 if(RUNOUT_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND RUNOUT_BUILD_TESTS))
   message(FATAL_ERROR "RUNOUT_FUZZ=ON needs clang (libFuzzer) and RUNOUT_BUILD_TESTS=ON; "

@@ -3,6 +3,8 @@
 add_subdirectory(io)  # runout::io: walls.gpkg, slope.h5, slope.png, transects.gpkg
 add_subdirectory(scenario)  # runout::scenario: scenario files, option declarations, help
 add_library(runout_app STATIC
+  batch/ranks.cpp
+  batch/transect_batch.cpp
   calibrate/biaxial.cpp
   calibrate/calibration.cpp
   calibrate/cmd_calibrate.cpp
@@ -16,6 +18,7 @@ add_library(runout_app STATIC
   cmd_study.cpp
   cmd_transect.cpp
   cmd_validate.cpp
+  ensemble/members.cpp
   lammps_data.cpp
   limits.cpp
   output_files.cpp
@@ -60,6 +63,17 @@ if(NOT _git_rc EQUAL 0 OR RUNOUT_SOURCE_ID STREQUAL "")
 endif()
 set_source_files_properties(run/run_transect.cpp PROPERTIES
                             COMPILE_DEFINITIONS "RUNOUT_SOURCE_ID=\"${RUNOUT_SOURCE_ID}\"")
+
+# Open MPI, when installed (scripts/setup.sh installs it): `mpirun -np N runout map` spreads
+# transect runs over ranks (app/batch/ranks.hpp). Without it the build is serial.
+# (found in cmake/Dependencies.cmake, option RUNOUT_MPI)
+if(RUNOUT_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(runout_app PRIVATE MPI::MPI_CXX)
+  set_property(SOURCE batch/ranks.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUNOUT_HAVE_MPI)
+  message(STATUS "runout: MPI found (MPI ${MPI_CXX_VERSION}); transect batches can run over ranks")
+else()
+  message(STATUS "runout: built without MPI (serial batches only)")
+endif()
 
 add_executable(runout main.cpp)
 target_link_libraries(runout PRIVATE runout::app)

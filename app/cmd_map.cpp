@@ -3,6 +3,8 @@
 // station's map position and the DEM's grid and CRS; maps/ does the rest.
 #include "app/cmd_map.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -11,11 +13,19 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "app/batch/ranks.hpp"
+#include "app/batch/transect_batch.hpp"
 #include "app/cmd_transect.hpp"
+#include "app/ensemble/members.hpp"
 #include "app/limits.hpp"
+#include "app/run/run_transect.hpp"
+#include "app/study/study.hpp"
 #include "app/output_files.hpp"
 #include "app/scenario/scenario.hpp"
 #include "maps/envelopes.hpp"
+#include "maps/exceedance.hpp"
 #include "maps/grid.hpp"
 #include "maps/intensity.hpp"
 #include "maps/quicklook.hpp"
@@ -30,7 +40,6 @@
 #define RUNOUT_DATA_DIR "data"
 #endif
 
-#include "app/cmd_run.hpp"
 #include "app/cmd_validate.hpp"
 
 namespace runout::app {
@@ -117,13 +126,22 @@ EnsureTransectResults existing_results(const fs::path& dir, const std::string& s
   };
 }
 
-int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
-  const scenario::Scenario sc = scenario::load_scenario(a.scenario);
+namespace {
+
+// What every map of a scenario shares: the mapped lines, the DEM, the grid and the rules.
+struct MapSetup {
+  std::vector<MappedLine> lines;
+  fs::path dem;
+  maps::Grid grid;
+  fs::path rules_file;
+  maps::IntensityRules rules;
+};
+
+MapSetup prepare_map(const scenario::Scenario& sc, nlohmann::json& skipped) {
   const scenario::MapOptions& mo = sc.map;
-  const fs::path dir(a.out);
-  nlohmann::json report;
-  report["skipped"] = nlohmann::json::array();
-  const std::vector<MappedLine> lines = map_lines(sc, report["skipped"]);
+  MapSetup m;
+  m.lines = map_lines(sc, skipped);
+  const std::vector<MappedLine>& lines = m.lines;
   if (lines.empty())
     throw std::runtime_error(sc.file.string() + ": no transect with dem + lines, so nothing to "
                              "map (CSV profiles have no map position)");
@@ -142,23 +160,34 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
   // The raster grid, checked against map.max_raster_cells before any transect is run or
   // any raster is allocated (app/limits.hpp). The cell count is computed in floating point
   // from the DEM's extent: an absurd cell size must not overflow the grid's int columns.
-  const fs::path dem = lines.front().dem;
+  m.dem = lines.front().dem;
   {
-    const maps::Grid native = maps::grid_of_raster(dem, 0.0);
+    const maps::Grid native = maps::grid_of_raster(m.dem, 0.0);
     double nx = native.nx, ny = native.ny;
-    std::string from = "the grid of the DEM " + dem.string() + " (map.cell_size_m = 0)";
+    std::string from = "the grid of the DEM " + m.dem.string() + " (map.cell_size_m = 0)";
     if (mo.cell_size_m > 0.0) {
       nx = std::max(1.0, std::round(native.nx * native.dx_m / mo.cell_size_m));
       ny = std::max(1.0, std::round(native.ny * native.dy_m / mo.cell_size_m));
-      from = "map.cell_size_m = " + g(mo.cell_size_m) + " m over the DEM " + dem.string() + " (" +
-             g(native.nx * native.dx_m) + " m x " + g(native.ny * native.dy_m) + " m)";
+      from = "map.cell_size_m = " + g(mo.cell_size_m) + " m over the DEM " + m.dem.string() +
+             " (" + g(native.nx * native.dx_m) + " m x " + g(native.ny * native.dy_m) + " m)";
     }
     check_raster_cells(sc, nx, ny, from);
   }
+  m.rules_file = mo.intensity_rules ? *mo.intensity_rules : default_rules();
+  m.rules = maps::load_intensity_rules(m.rules_file);
+  m.grid = maps::grid_of_raster(m.dem, mo.cell_size_m);
+  if (lines.front().line.crs != m.grid.crs_name)
+    throw std::runtime_error(m.dem.string() + ": transects were walked in " +
+                             lines.front().line.crs + ", not in the DEM's CRS " + m.grid.crs_name);
+  return m;
+}
 
-  // Envelopes, with each station placed on its map line.
+// The envelopes of every mapped line, each station placed on its map line.
+std::vector<maps::MapTransect> envelopes_on_map(const MapSetup& setup,
+                                                const scenario::MapOptions& mo,
+                                                const EnsureTransectResults& ensure) {
   std::vector<maps::MapTransect> mts;
-  for (const auto& l : lines) {
+  for (const auto& l : setup.lines) {
     const fs::path file = ensure(l.id);
     maps::MapTransect mt;
     mt.id = l.id;
@@ -172,22 +201,23 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
                          file.string() + " (line '" + l.line.name + "')", mt.x_m, mt.y_m);
     mts.push_back(std::move(mt));
   }
+  return mts;
+}
 
-  const fs::path rules_file = mo.intensity_rules ? *mo.intensity_rules : default_rules();
-  const maps::IntensityRules rules = maps::load_intensity_rules(rules_file);
-  const maps::Grid grid = maps::grid_of_raster(dem, mo.cell_size_m);
-  if (lines.front().line.crs != grid.crs_name)
-    throw std::runtime_error(dem.string() + ": transects were walked in " +
-                             lines.front().line.crs + ", not in the DEM's CRS " + grid.crs_name);
+maps::RasteriseOptions rasterise_options(const scenario::MapOptions& mo) {
   maps::RasteriseOptions ro;
   ro.support_distance_m = mo.support_distance_m;
   ro.arrival_threshold_m = mo.arrival_threshold_m;
-  const maps::HazardRasters r = maps::rasterise(mts, grid, rules, ro);
+  return ro;
+}
 
-  // Metadata on every raster.
+// The metadata every raster of the scenario's maps carries.
+maps::Metadata map_metadata(const scenario::Scenario& sc, const MapSetup& setup,
+                            const std::vector<maps::MapTransect>& mts) {
+  const scenario::MapOptions& mo = sc.map;
   std::string ids;
   for (const auto& m : mts) ids += (ids.empty() ? "" : ",") + m.id;
-  const maps::Metadata md{
+  return {
       {"RUNOUT_VERSION", "runout 0.1.0"},
       {"SCENARIO_FILE", sc.file.string()},
       {"SCENARIO_SHA256", maps::sha256_of_file(sc.file)},
@@ -204,9 +234,29 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
        "nearest point of the nearest transect; intensity class = max of contributing stations"},
       {"NODATA_MEANING", "not assessed (farther than SUPPORT_DISTANCE_M from every transect)"},
       {"ZERO_MEANING", "assessed, reached by no flow"},
-      {"INTENSITY_RULES", rules_file.string()},
-      {"INTENSITY_SOURCE", rules.source},
+      {"INTENSITY_RULES", setup.rules_file.string()},
+      {"INTENSITY_SOURCE", setup.rules.source},
   };
+}
+
+}  // namespace
+
+int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
+  const scenario::Scenario sc = scenario::load_scenario(a.scenario);
+  const scenario::MapOptions& mo = sc.map;
+  const fs::path dir(a.out);
+  nlohmann::json report;
+  report["skipped"] = nlohmann::json::array();
+  const MapSetup setup = prepare_map(sc, report["skipped"]);
+  const fs::path& dem = setup.dem;
+  const maps::Grid& grid = setup.grid;
+  const maps::IntensityRules& rules = setup.rules;
+  const fs::path& rules_file = setup.rules_file;
+  const std::vector<maps::MapTransect> mts = envelopes_on_map(setup, mo, ensure);
+  const maps::HazardRasters r = maps::rasterise(mts, grid, rules, rasterise_options(mo));
+
+  // Metadata on every raster.
+  const maps::Metadata md = map_metadata(sc, setup, mts);
   make_output_dir(dir);
   struct Out {
     const char* file;
@@ -294,37 +344,236 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
   return 0;
 }
 
+namespace {
+
+struct BatchArgs {
+  MapArgs map;
+  bool quiet = false;
+};
+
+// The exceedance rasters of the ensemble members (maps/exceedance.hpp) and ensemble.json.
+// `member_dirs[m][l]` is member m's results folder for mapped line l. Returns 0, or 1 when a
+// member's envelopes cannot be read (then no ensemble file is written).
+int write_ensemble_maps(const scenario::Scenario& sc, const MapSetup& setup,
+                        const std::vector<ensemble::Member>& members,
+                        const std::vector<std::vector<fs::path>>& member_dirs,
+                        const fs::path& dir) {
+  const scenario::MapOptions& mo = sc.map;
+  maps::ExceedanceCounter counter(setup.rules, setup.grid.cells());
+  nlohmann::json members_json = nlohmann::json::array();
+  std::vector<maps::MapTransect> first;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    const auto& mb = members[m];
+    const std::vector<maps::MapTransect> mts =
+        envelopes_on_map(setup, mo, [&](const std::string& id) {
+          for (std::size_t l = 0; l < setup.lines.size(); ++l)
+            if (setup.lines[l].id == id) return member_dirs[m][l] / "envelopes.csv";
+          throw std::logic_error("ensemble: no line " + id);
+        });
+    if (first.empty()) first = mts;
+    const maps::HazardRasters r = maps::rasterise(mts, setup.grid, setup.rules, rasterise_options(mo));
+    counter.add(r.intensity);
+    nlohmann::json j{{"member", mb.number}, {"label", mb.label}, {"assessed_cells", r.assessed_cells}};
+    for (const auto& st : mb.settings) j["settings"][st.key] = st.value;
+    std::size_t by_class[256] = {};
+    for (std::uint8_t c : r.intensity) ++by_class[c];
+    for (const auto& c : setup.rules.classes) j["cells_by_class"][c.name] = by_class[c.code];
+    for (std::size_t l = 0; l < setup.lines.size(); ++l) {
+      nlohmann::json t{{"id", setup.lines[l].id},
+                       {"folder", member_dirs[m][l].lexically_relative(dir).string()}};
+      // The marker figures of the run, when it wrote transect.json (runout run does).
+      std::error_code ec;
+      if (fs::exists(member_dirs[m][l] / "transect.json", ec)) {
+        const study::TransectResult tr = study::read_transect_result(member_dirs[m][l]);
+        for (const auto& mk : tr.markers)
+          t["markers"][mk.name] = {
+              {"deposit_depth_mean_m", std::isnan(mk.deposit_mean_m) ? nlohmann::json()
+                                                                     : nlohmann::json(mk.deposit_mean_m)},
+              {"arrival_s", std::isnan(mk.arrival_s) ? nlohmann::json() : nlohmann::json(mk.arrival_s)}};
+        t["front_station_m"] = std::isnan(tr.front_station_m) ? nlohmann::json()
+                                                                : nlohmann::json(tr.front_station_m);
+      }
+      j["transects"].push_back(t);
+    }
+    members_json.push_back(j);
+  }
+
+  maps::Metadata md = map_metadata(sc, setup, first);
+  std::string vary;
+  for (const auto& v : sc.ensemble->vary) vary += (vary.empty() ? "" : "; ") + v;
+  md.emplace_back("ENSEMBLE_VARY", vary);
+  md.emplace_back("ENSEMBLE_COMBINE", sc.ensemble->zip ? "zip (values paired in order)"
+                                                       : "grid (every combination)");
+  md.emplace_back("ENSEMBLE_MEMBERS", std::to_string(members.size()));
+  md.emplace_back("ENSEMBLE_WEIGHTS", "equal");
+  md.emplace_back("PROBABILITY", "members whose intensity class here is at least CLASS, over "
+                                 "the members that assess the cell");
+  nlohmann::json files = nlohmann::json::array();
+  for (std::size_t k = 0; k < counter.codes().size(); ++k) {
+    const std::uint8_t code = counter.codes()[k];
+    const std::string name = setup.rules.class_name(code);
+    const std::vector<double> p = counter.probability(k);
+    maps::Metadata m = md;
+    m.emplace_back("CLASS", name);
+    m.emplace_back("CLASS_CODE", std::to_string(code));
+    const std::string base = "exceedance_" + sanitise(name);
+    const fs::path tif = dir / (base + ".tif");
+    const std::string description = "probability that the intensity class is at least '" + name +
+                                    "' (" + setup.rules.name + "), over " +
+                                    std::to_string(members.size()) + " ensemble members";
+    maps::write_float_raster(tif, setup.grid, p, description, "1", m);
+    maps::write_ramp_qml(dir / (base + ".qml"), 1.0, "probability", maps::RampKind::Intensity);
+    std::size_t any = 0, all = 0;
+    for (double v : p) {
+      if (v > 0.0) ++any;
+      if (v >= 1.0) ++all;
+    }
+    files.push_back({{"file", tif.filename().string()}, {"class", name}, {"code", code},
+                     {"cells_probability_above_0", any}, {"cells_probability_1", all}});
+    std::cout << tif.string() << ": " << description << "; " << any << " cells > 0, " << all
+              << " cells = 1\n";
+  }
+  nlohmann::json report{{"scenario", sc.file.string()},
+                        {"vary", sc.ensemble->vary},
+                        {"zip", sc.ensemble->zip},
+                        {"weights", "equal"},
+                        {"intensity_rules", setup.rules_file.string()},
+                        {"members", members_json},
+                        {"rasters", files}};
+  const fs::path js = dir / "ensemble.json";
+  write_atomically(js, [&](std::ostream& f) { f << report.dump(2) << "\n"; });
+  std::cout << js.string() << ": " << members.size() << " members\n";
+  return 0;
+}
+
+// `runout map`: the transects (and those of every ensemble member) are run first where no
+// finished result with the same inputs is there, spread over the ranks of an MPI job; then
+// rank 0 writes the maps, the ensemble's exceedance rasters and the validation.
+int run_map_batch(const BatchArgs& args) {
+  const MapArgs& a = args.map;
+  const scenario::Scenario sc = scenario::load_scenario(a.scenario);
+  const batch::Ranks rk = batch::ranks();
+  const fs::path dir(a.out);
+  // Everything is checked on every rank before anything runs (each rank reads the same
+  // files, so each fails alike and none is left waiting).
+  nlohmann::json skipped = nlohmann::json::array();
+  const MapSetup setup = prepare_map(sc, skipped);
+  const std::vector<ensemble::Member> members = ensemble::members_of(sc);
+
+  const int threads = a.threads > 0 ? a.threads : sc.run.threads;
+  if (threads > 0) omp_set_num_threads(threads);
+  auto base = std::make_shared<const scenario::Scenario>(sc);
+  std::vector<run::TransectInput> inputs;
+  for (run::TransectInput& t : run::load_transects(sc))
+    if (t.map_line) inputs.push_back(std::move(t));
+  auto input_of = [&](const std::string& id) -> const run::TransectInput& {
+    for (const auto& t : inputs)
+      if (t.id == id) return t;
+    throw std::logic_error("runout map: no transect input for " + id);
+  };
+
+  // The jobs: the scenario's mapped lines, then each member's; a member's transect whose
+  // inputs are the scenario's own (same digest) uses the scenario's folder.
+  std::vector<batch::TransectJob> jobs;
+  std::vector<std::vector<fs::path>> member_dirs(members.size());
+  for (const auto& l : setup.lines) {
+    const fs::path d = dir / l.id;
+    std::error_code ec;
+    const bool given = fs::exists(d / "envelopes.csv", ec) && !fs::exists(d / "transect.json", ec);
+    if (!given) jobs.push_back({l.id, base, input_of(l.id), d});  // made elsewhere: used as is
+  }
+  for (std::size_t m = 0; m < members.size(); ++m)
+    for (const auto& l : setup.lines) {
+      const auto& mb = members[m];
+      if (run::run_digest(*mb.scenario, l.id) == run::run_digest(sc, l.id)) {
+        member_dirs[m].push_back(dir / l.id);
+        continue;
+      }
+      const fs::path d = dir / "ensemble" / mb.folder / l.id;
+      member_dirs[m].push_back(d);
+      jobs.push_back({fmt::format("member {}/{} ({}) {}", mb.number, members.size(), mb.label, l.id),
+                      mb.scenario, input_of(l.id), d});
+    }
+
+  std::vector<batch::JobOutcome> outcomes;
+  if (!a.no_run) {
+    // Size limits of everything that will be simulated, before the first run (app/limits.hpp).
+    for (const auto& j : jobs) {
+      nlohmann::json done;
+      if (!run::finished_with(j.dir, run::run_digest(*j.scenario, j.input.id), done))
+        check_run_limits(*j.scenario, {j.input});
+    }
+    outcomes = batch::run_transect_jobs(jobs, args.quiet);
+  }
+  if (!rk.root()) return 0;  // rank 0 reports and writes the maps
+
+  int rc = 0;
+  std::vector<std::string> failed;
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+    if (!outcomes[i].ok) failed.push_back(jobs[i].label + ": " + outcomes[i].error);
+  if (!failed.empty()) {
+    std::cerr << "runout map: " << failed.size() << " of " << jobs.size()
+              << " transect runs failed:\n";
+    for (const auto& f : failed) std::cerr << "  " << f << "\n";
+    rc = 1;
+  }
+  auto base_failed = [&] {
+    for (std::size_t i = 0; i < outcomes.size(); ++i)
+      if (!outcomes[i].ok && jobs[i].scenario == base) return true;
+    return false;
+  };
+  if (base_failed()) {
+    std::cerr << "runout map: the scenario's own transects did not all finish: no map written\n";
+    return 1;
+  }
+  rc = std::max(rc, run_map(a, existing_results(dir, a.scenario)));
+  if (!members.empty()) {
+    if (!failed.empty()) {
+      std::cerr << "runout map: ensemble members did not all finish: no exceedance raster "
+                   "written (the probabilities would leave members out)\n";
+      rc = 1;
+    } else {
+      rc = std::max(rc, write_ensemble_maps(sc, setup, members, member_dirs, dir));
+    }
+  }
+  if (rc == 0 && sc.map.field_file) {
+    ValidateArgs v;
+    v.dir = a.out;
+    v.field = sc.map.field_file->string();
+    v.options.deposit_threshold_m = sc.map.deposit_threshold_m;
+    v.options.impact_threshold_m = sc.map.impact_threshold_m;
+    rc = run_validate(v);
+  }
+  return rc;
+}
+
+}  // namespace
+
 void add_map_command(CLI::App& app) {
-  auto a = std::make_shared<MapArgs>();
+  auto a = std::make_shared<BatchArgs>();
   auto* cmd = app.add_subcommand(
       "map",
-      "hazard maps from per-transect envelopes (DIR/<id>/envelopes.csv, made by `runout run`): "
-      "COG rasters, runout_extent.gpkg, map.png, QGIS styles (docs/maps.md)");
-  cmd->add_option("scenario", a->scenario,
-                  "scenario file (TOML; transects with dem + lines are mapped, options in [map])")
+      "hazard maps from per-transect envelopes (DIR/<id>/envelopes.csv, made by `runout run`, "
+      "or here first): COG rasters, runout_extent.gpkg, map.png, QGIS styles; with [ensemble], "
+      "per-cell probabilities of exceeding each intensity class (docs/maps.md). Under "
+      "`mpirun -np N` the transect runs are spread over the N ranks");
+  cmd->add_option("scenario", a->map.scenario,
+                  "scenario file (TOML; transects with dem + lines are mapped, options in [map], "
+                  "members in [ensemble])")
       ->required();
-  cmd->add_option("--out", a->out, "results folder: reads DIR/<id>/envelopes.csv, writes the maps")
+  cmd->add_option("--out", a->map.out,
+                  "results folder: reads DIR/<id>/envelopes.csv (members: "
+                  "DIR/ensemble/<member>/<id>/), writes the maps")
       ->required();
-  cmd->add_flag("--no-run", a->no_run,
+  cmd->add_flag("--no-run", a->map.no_run,
                 "use only the envelopes already in DIR; a missing one is an error (default: "
                 "transects not simulated yet, or simulated with other inputs, are run first)");
-  cmd->add_option("--threads", a->threads, "OpenMP threads for transects run first (0 = the scenario's)")
+  cmd->add_option("--threads", a->map.threads,
+                  "OpenMP threads for transects run first (0 = the scenario's); with mpirun, "
+                  "per rank")
       ->check(CLI::Range(0, 1024));
-  cmd->callback([a]() {
-    // Transects without results (or with results of other inputs) are run first.
-    int rc = run_map(*a, a->no_run ? existing_results(a->out, a->scenario)
-                                   : run_missing_transects(a->scenario, a->out, a->threads));
-    const scenario::Scenario sc = scenario::load_scenario(a->scenario);
-    if (rc == 0 && sc.map.field_file) {
-      ValidateArgs v;
-      v.dir = a->out;
-      v.field = sc.map.field_file->string();
-      v.options.deposit_threshold_m = sc.map.deposit_threshold_m;
-      v.options.impact_threshold_m = sc.map.impact_threshold_m;
-      rc = run_validate(v);
-    }
-    throw CLI::RuntimeError(rc);
-  });
+  cmd->add_flag("--quiet", a->quiet, "no progress output for the transects run first");
+  cmd->callback([a]() { throw CLI::RuntimeError(run_map_batch(*a)); });
 }
 
 }  // namespace runout::app

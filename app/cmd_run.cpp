@@ -171,53 +171,6 @@ int run_all(const RunOptions& o) {
 
 }  // namespace
 
-EnsureTransectResults run_missing_transects(const std::string& scenario_file,
-                                            const std::filesystem::path& out, int threads) {
-  auto sc = std::make_shared<scenario::Scenario>(scenario::load_scenario(scenario_file));
-  const int n = threads > 0 ? threads : sc->run.threads;
-  if (n > 0) omp_set_num_threads(n);
-  auto inputs = std::make_shared<std::vector<run::TransectInput>>(run::load_transects(*sc));
-  // The transects that will be simulated (no finished result with these inputs) are
-  // checked against the size limits before the first one runs (app/limits.hpp).
-  std::vector<run::TransectInput> to_run;
-  for (const run::TransectInput& t : *inputs) {
-    if (!t.map_line) continue;  // CSV transects are not mapped, so not run by `runout map`
-    nlohmann::json done;
-    std::error_code ec;
-    const std::filesystem::path dir = out / t.id;
-    const bool given = std::filesystem::exists(dir / "envelopes.csv", ec) &&
-                       !std::filesystem::exists(dir / "transect.json", ec);
-    if (!given && !run::finished_with(dir, run::run_digest(*sc, t.id), done)) to_run.push_back(t);
-  }
-  check_run_limits(*sc, to_run);
-  auto sink = std::make_shared<ProgressSink>(false);
-  return [sc, inputs, sink, out](const std::string& id) {
-    const std::filesystem::path dir = out / id;
-    nlohmann::json done;
-    if (run::finished_with(dir, run::run_digest(*sc, id), done)) return dir / "envelopes.csv";
-    // Envelopes made elsewhere (no transect.json beside them) are taken as given.
-    std::error_code ec;
-    if (std::filesystem::exists(dir / "envelopes.csv", ec) &&
-        !std::filesystem::exists(dir / "transect.json", ec))
-      return dir / "envelopes.csv";
-    const auto it = std::find_if(inputs->begin(), inputs->end(),
-                                 [&](const run::TransectInput& t) { return t.id == id; });
-    if (it == inputs->end())
-      throw std::runtime_error("transect '" + id + "' is not a transect of " + sc->file.string());
-    std::cerr << id << ": not simulated yet (or with other inputs): running it\n";
-    make_output_dir(dir);
-    run::RunControl rc;
-    rc.resume = true;  // a checkpoint with the same inputs is continued
-    rc.progress = [sink](const run::Progress& p) { (*sink)(p); };
-    const run::TransectRun r = run::run_transect(*sc, *it, dir, rc);
-    sink->end_line();
-    run::write_transect_outputs(*sc, r, dir);
-    ec.clear();
-    std::filesystem::remove(dir / "checkpoint.h5", ec);
-    return dir / "envelopes.csv";
-  };
-}
-
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand(

@@ -51,29 +51,6 @@ std::optional<double> as_number(const std::string& s) {
   return v;
 }
 
-std::string leaf_of(const std::string& key) {
-  const auto dot = key.rfind('.');
-  return dot == std::string::npos ? key : key.substr(dot + 1);
-}
-
-// A folder name from the settings: "dmin_m-0.6_dmax_m-1.0" (full keys when leaves repeat).
-std::string folder_of(const std::vector<study::Setting>& settings, bool full_keys) {
-  std::string name;
-  for (const auto& s : settings) {
-    if (!name.empty()) name += '_';
-    name += (full_keys ? s.key : leaf_of(s.key)) + "-" + s.value;
-  }
-  for (char& c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
-  return name;
-}
-
-std::string label_of(const std::vector<study::Setting>& settings, bool full_keys) {
-  std::vector<std::string> parts;
-  for (const auto& s : settings) parts.push_back((full_keys ? s.key : leaf_of(s.key)) + "=" + s.value);
-  return fmt::format("{}", fmt::join(parts, " "));
-}
-
 // The transect's folder holds a finished result with these inputs (run::finished_with).
 bool finished_with(const std::filesystem::path& dir, const std::string& digest) {
   nlohmann::json j;
@@ -123,42 +100,17 @@ int run_study(const StudyOptions& o) {
     varies.push_back(std::move(v));
   }
   // Combinations: the grid (the first --vary outermost), or paired in order with --zip.
-  std::vector<std::vector<std::size_t>> combos;
-  if (o.zip) {
-    for (const auto& v : varies)
-      if (v.values.size() != varies[0].values.size())
-        throw core::InputError(fmt::format("--zip: every --vary needs the same number of values; "
-                                           "'{}' has {}, '{}' has {}", varies[0].argument,
-                                           varies[0].values.size(), v.argument, v.values.size()));
-    for (std::size_t i = 0; i < varies[0].values.size(); ++i)
-      combos.push_back(std::vector<std::size_t>(varies.size(), i));
-  } else {
-    combos.push_back({});
-    for (const auto& v : varies) {
-      std::vector<std::vector<std::size_t>> next;
-      for (const auto& c : combos)
-        for (std::size_t i = 0; i < v.values.size(); ++i) {
-          auto d = c;
-          d.push_back(i);
-          next.push_back(std::move(d));
-        }
-      combos = std::move(next);
-    }
-  }
-  std::set<std::string> leaves;
-  for (const auto& k : keys) leaves.insert(leaf_of(k));
-  const bool full_keys = leaves.size() != keys.size();
+  const std::vector<std::vector<study::Setting>> combos =
+      study::combinations(varies, o.zip, "--zip");
+  const bool full_keys = study::leaves_repeat(keys);
 
   std::vector<Planned> plan;
   for (std::size_t c = 0; c < combos.size(); ++c) {
-    std::vector<study::Setting> settings;
-    for (std::size_t a = 0; a < varies.size(); ++a)
-      for (std::size_t k = 0; k < varies[a].keys.size(); ++k)
-        settings.push_back({varies[a].keys[k], varies[a].values[combos[c][a]][k]});
+    const std::vector<study::Setting>& settings = combos[c];
     study::Variant v;
     v.number = static_cast<int>(c) + 1;
-    v.label = label_of(settings, full_keys);
-    v.folder = folder_of(settings, full_keys);
+    v.label = study::label_of(settings, full_keys);
+    v.folder = study::folder_of(settings, full_keys);
     v.settings = settings;
     std::vector<std::string> args;
     for (const auto& va : varies) args.push_back("--vary '" + va.argument + "'");

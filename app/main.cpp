@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/batch/ranks.hpp"
 #include "app/calibrate/cmd_calibrate.hpp"
 #include "app/cmd_bench.hpp"
 #include "app/cmd_help.hpp"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   // system when freed: resident memory then follows what the solver holds, not glibc's
   // high-water mark after a contact-list rebuild.
   mallopt(M_MMAP_THRESHOLD, 256 << 10);
+  // Joins the MPI job when started by mpirun (app/batch/ranks.hpp); a no-op otherwise.
+  runout::batch::MpiSession mpi(argc, argv);
   CLI::App app{"runout: debris-flow runout and hazard maps from slope cross-sections (2D DEM)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "runout 0.1.0");
@@ -41,12 +44,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const runout::maps::ValidationError& e) {
     std::cerr << "runout: invalid input: " << e.what() << "\n";
+    runout::batch::abort_all(2);  // with several MPI ranks: no rank left waiting for this one
     return 2;
   } catch (const runout::core::InputError& e) {
     std::cerr << "runout: invalid input: " << e.what() << "\n";
+    runout::batch::abort_all(2);
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "runout: error: " << e.what() << "\n";
+    runout::batch::abort_all(1);
     return 1;
   }
   return 0;

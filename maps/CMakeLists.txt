@@ -30,6 +30,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(runout_maps STATIC
   envelopes.cpp
+  exceedance.cpp
   intensity.cpp
   grid.cpp
   rasterise.cpp

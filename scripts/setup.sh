@@ -13,9 +13,10 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev libcairo2-dev
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev  # maps: SHA-256 of the scenario file in raster metadata (OpenSSL libcrypto)
+  libopenmpi-dev openmpi-bin  # `mpirun -np N runout map`: transect batches over ranks
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(lammps openmpi-bin python3)
+  packages+=(lammps python3)
 fi
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-14-dev libomp-dev)

@@ -74,7 +74,8 @@ bool finished_with(const std::filesystem::path& dir, const std::string& digest,
 std::string run_digest(const scenario::Scenario& sc, const std::string& transect_id) {
   nlohmann::json j = sc.resolved;
   // Options that do not change the numbers: where results go, limits, thread count (results
-  // do not depend on it), checkpoint interval, and the map (made from the runs afterwards).
+  // do not depend on it), checkpoint interval, the map (made from the runs afterwards) and
+  // the ensemble (each member is a scenario of its own, with its own digest).
   // The other output options (records, stations, snapshots, thresholds) do change them.
   if (j.contains("output")) {
     j["output"].erase("directory");
@@ -84,6 +85,7 @@ std::string run_digest(const scenario::Scenario& sc, const std::string& transect
   if (j.contains("run")) j["run"].erase("checkpoint_every_s");
   if (j.contains("run")) j["run"].erase("max_particles");
   j.erase("map");
+  j.erase("ensemble");
   return fnv1a_hex(j.dump() + "#" + transect_id + "#runout 0.1.0#" + kSourceId);
 }
 

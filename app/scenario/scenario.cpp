@@ -405,6 +405,10 @@ Scenario build(const toml::table& root, const std::filesystem::path& file) {
     sc.calibration = read_calibration(pf.one("calibration"), c, mats);
   sc.map = read_map(pf.one("map"));
   sc.map.arrival_threshold_m = sc.output.arrival_threshold_m;  // one option, [output]
+  if (pf.present.count("ensemble") > 0) {
+    const SectionValues& e = pf.one("ensemble");
+    sc.ensemble = Ensemble{e.texts("vary"), e.boolean("zip")};
+  }
 
   // What kind of scenario: a runout (transects + slope) and/or a lab calibration.
   const bool has_transects = !sc.transects.empty(), has_slope = pf.present.count("slope") > 0;

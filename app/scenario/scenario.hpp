@@ -170,6 +170,12 @@ struct MapOptions {
   std::int64_t max_raster_cells = 100'000'000;  ///< raster grids with more cells are refused
 };
 
+/// [ensemble]: the members of a hazard ensemble (`runout map`, docs/maps.md).
+struct Ensemble {
+  std::vector<std::string> vary;  ///< each as a `runout study --vary` argument
+  bool zip = false;               ///< pair the vary entries in order instead of the grid
+};
+
 struct Scenario {
   std::filesystem::path file;  ///< absolute path of the scenario file
   Site site;
@@ -182,6 +188,7 @@ struct Scenario {
   std::vector<Marker> markers;
   std::optional<Calibration> calibration;
   MapOptions map;
+  std::optional<Ensemble> ensemble;  ///< absent: no ensemble
   /// Every option with the value used (defaults filled in, paths absolute), by section, for
   /// recording next to results.
   nlohmann::json resolved;

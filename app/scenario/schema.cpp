@@ -339,6 +339,19 @@ std::vector<SectionSpec> build() {
     {.key = "map.deposit_threshold_m", .unit = "m", .kind = K::Number, .default_value = 0.5,
      .min = gt(0), .description = "deposit area (runout_extent.gpkg): deposit depth >= this"},
   }});
+
+  s.push_back({"ensemble", SectionSpec::Table, false,
+               "`runout map`: members that vary options, to per-cell probabilities of "
+               "exceeding each intensity class (docs/maps.md)", {
+    {.key = "ensemble.vary", .kind = K::StringArray, .min_items = 1, .required = true,
+     .description = "options varied over the members, each 'KEY=V1,V2,...' or "
+                    "'K1,K2=A1:A2,B1:B2' as `runout study --vary` takes them (e.g. "
+                    "'trigger.bond_strength_factor=0.7,0.8,0.9'); several make every "
+                    "combination; transects, [map] and [ensemble] cannot be varied"},
+    {.key = "ensemble.zip", .kind = K::Bool, .default_value = false,
+     .description = "pair the values of the vary entries in order (a sample given member by "
+                    "member) instead of taking every combination (a grid)"},
+  }});
   return s;
 }
 

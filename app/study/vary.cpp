@@ -159,10 +159,10 @@ void apply(toml::table& root, const Setting& s, const std::string& what) {
 
 }  // namespace
 
-Vary parse_vary(const std::string& argument) {
+Vary parse_vary(const std::string& argument, const std::string& what_given) {
   Vary v;
   v.argument = argument;
-  const std::string what = "--vary '" + argument + "'";
+  const std::string what = what_given.empty() ? "--vary '" + argument + "'" : what_given;
   const auto eq = argument.find('=');
   if (eq == std::string::npos)
     fail(what, "expected KEY=V1,V2,... (or K1,K2=A1:A2,B1:B2,... for keys varied together)");
@@ -193,6 +193,78 @@ Vary parse_vary(const std::string& argument) {
     v.values.push_back(std::move(tuple));
   }
   return v;
+}
+
+std::vector<std::vector<Setting>> combinations(const std::vector<Vary>& varies, bool zip,
+                                               const std::string& what) {
+  std::vector<std::string> keys;
+  for (const Vary& v : varies)
+    for (const auto& k : v.keys) {
+      if (std::find(keys.begin(), keys.end(), k) != keys.end())
+        fail(what, fmt::format("key '{}' is varied twice ('{}' and another)", k, v.argument));
+      keys.push_back(k);
+    }
+  std::vector<std::vector<std::size_t>> combos;  // the value index of each Vary
+  if (zip) {
+    for (const Vary& v : varies)
+      if (v.values.size() != varies.front().values.size())
+        fail(what, fmt::format("paired in order (zip), every entry needs the same number of "
+                               "values; '{}' has {}, '{}' has {}", varies.front().argument,
+                               varies.front().values.size(), v.argument, v.values.size()));
+    for (std::size_t i = 0; !varies.empty() && i < varies.front().values.size(); ++i)
+      combos.push_back(std::vector<std::size_t>(varies.size(), i));
+  } else {
+    combos.push_back({});
+    for (const Vary& v : varies) {
+      std::vector<std::vector<std::size_t>> next;
+      for (const auto& c : combos)
+        for (std::size_t i = 0; i < v.values.size(); ++i) {
+          auto d = c;
+          d.push_back(i);
+          next.push_back(std::move(d));
+        }
+      combos = std::move(next);
+    }
+  }
+  std::vector<std::vector<Setting>> out;
+  for (const auto& c : combos) {
+    std::vector<Setting> settings;
+    for (std::size_t a = 0; a < varies.size(); ++a)
+      for (std::size_t k = 0; k < varies[a].keys.size(); ++k)
+        settings.push_back({varies[a].keys[k], varies[a].values[c[a]][k]});
+    out.push_back(std::move(settings));
+  }
+  return out;
+}
+
+namespace {
+std::string leaf_of(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+}  // namespace
+
+bool leaves_repeat(const std::vector<std::string>& keys) {
+  std::set<std::string> leaves;
+  for (const auto& k : keys) leaves.insert(leaf_of(k));
+  return leaves.size() != keys.size();
+}
+
+std::string folder_of(const std::vector<Setting>& settings, bool full_keys) {
+  std::string name;
+  for (const auto& s : settings) {
+    if (!name.empty()) name += '_';
+    name += (full_keys ? s.key : leaf_of(s.key)) + "-" + s.value;
+  }
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
+  return name;
+}
+
+std::string label_of(const std::vector<Setting>& settings, bool full_keys) {
+  std::vector<std::string> parts;
+  for (const auto& s : settings) parts.push_back((full_keys ? s.key : leaf_of(s.key)) + "=" + s.value);
+  return fmt::format("{}", fmt::join(parts, " "));
 }
 
 std::string override_text(std::string_view toml_text, const std::vector<Setting>& settings,

@@ -31,9 +31,27 @@ struct Vary {
 };
 
 /// Parses a --vary argument. Commas and colons inside brackets or quotes do not split.
-/// Throws core::InputError naming the argument: no '=', an empty key or value, a value with
-/// the wrong number of ':' parts, a value given twice.
-Vary parse_vary(const std::string& argument);
+/// Throws core::InputError naming the argument (messages start with `what`, by default
+/// "--vary 'ARGUMENT'"): no '=', an empty key or value, a value with the wrong number of
+/// ':' parts, a value given twice.
+Vary parse_vary(const std::string& argument, const std::string& what = {});
+
+/// The settings of each combination of several Vary: every combination (the grid, the first
+/// Vary slowest), or with `zip` their values paired in order. Throws core::InputError when a
+/// key is varied twice, or with `zip` when the Vary have different numbers of values; the
+/// message starts with `what`.
+std::vector<std::vector<Setting>> combinations(const std::vector<Vary>& varies, bool zip,
+                                               const std::string& what);
+
+/// A folder name for a combination: "dmin_m-0.6_dmax_m-1.0" (the keys' last parts, or the
+/// full keys when `full_keys`); characters other than letters, digits, '.', '-', '_' become '_'.
+std::string folder_of(const std::vector<Setting>& settings, bool full_keys);
+
+/// A label for a combination: "dmin_m=0.6 dmax_m=1.0".
+std::string label_of(const std::vector<Setting>& settings, bool full_keys);
+
+/// Whether two of the keys share their last part (then folders and labels need full keys).
+bool leaves_repeat(const std::vector<std::string>& keys);
 
 /// The scenario text with each setting applied, as TOML. Throws core::InputError (the
 /// message starts with `what`) when a key is not a path the schema has a place for: no such

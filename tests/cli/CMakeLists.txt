@@ -79,3 +79,15 @@ add_test(NAME cli.study_speed_against_error
                  ${CMAKE_CURRENT_BINARY_DIR}/study)
 set_tests_properties(cli.study_speed_against_error PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "bad --vary refused")
+
+# `mpirun -np 2 runout map` against the serial run: identical rasters and envelopes (only
+# when the build has MPI and CMake found mpiexec).
+if(RUNOUT_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.map_over_two_mpi_ranks_matches_serial
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_mpi.sh $<TARGET_FILE:runout>
+                   ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_map.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/map_mpi)
+  set_tests_properties(cli.map_over_two_mpi_ranks_matches_serial PROPERTIES
+                       ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "identical to the serial"
+                       TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

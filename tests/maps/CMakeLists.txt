@@ -28,6 +28,7 @@ find_package(GDAL REQUIRED)
 
 add_executable(runout_maps_tests
   test_envelopes.cpp
+  test_exceedance.cpp
   test_intensity.cpp
   test_grid.cpp
   test_rasterise.cpp

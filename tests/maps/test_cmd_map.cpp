@@ -11,6 +11,7 @@
 
 #include "app/cmd_map.hpp"
 #include "maps/raster_io.hpp"
+#include "maps/rasterise.hpp"
 #include "maps_fixture.hpp"
 #include "tests/support/synthetic_raster.hpp"
 
@@ -296,4 +297,91 @@ TEST_F(MapCommand, EnsureCallbackCanMakeMissingResults) {
   ds->GetGeoTransform(gt);
   EXPECT_EQ(gt[1], 5.0);
   EXPECT_EQ(gt[0], kX0);
+}
+
+// [ensemble]: three members whose envelopes are constant along both lines, so that every
+// assessed cell has a known class in each: none (h = 0), medium (h = 0.8 m: h > 0 but not
+// > 1 m) and strong (h = 2 m, v = 3 m/s; Swiss rule, data/intensity/swiss-debris-flow.toml).
+// A constant field interpolates to the same constant in every triangle, so each cell's
+// probability is exactly known: P(>= medium) = 2/3 and P(>= strong) = 1/3 wherever the
+// scenario's own map is assessed, nodata elsewhere (same stations, so the same support).
+TEST_F(MapCommand, EnsembleGivesTheFractionOfMembersAtEachClass) {
+  std::ofstream(path("s.toml"), std::ios::app)
+      << "\n[ensemble]\nvary = [\"materials.soil.fric=0.2,0.3,0.4\"]\n";
+  struct M {
+    const char* folder;
+    double h_m, v_m_s;
+  };
+  for (const M& m : {M{"fric-0.2", 0.0, 0.0}, M{"fric-0.3", 0.8, 3.0}, M{"fric-0.4", 2.0, 3.0}})
+    for (const char* id : {"west", "east"}) {
+      const auto d = path("out") / "ensemble" / m.folder / id;
+      std::filesystem::create_directories(d);
+      const double h = m.h_m, v = m.v_m_s;
+      const double t = h > 0.5 ? 1.0 : std::nan("");
+      const auto e = runout_maps_test::make_envelope(
+          runout_maps_test::range(0.0, 160.0, 2.0),
+          {[](double s) { return ground(0.0, kY0 - 20.0 - s); }, [h](double) { return h; },
+           [v](double) { return v; }, [](double) { return 0.0; }, [t](double) { return t; },
+           [](double) { return 0.0; }});
+      std::ofstream f(d / "envelopes.csv");
+      rm::write_envelopes(f, e);
+    }
+  std::string out, err;
+  ASSERT_EQ(run_map(out, err), 0) << err;
+  EXPECT_NE(out.find("ensemble.json: 3 members"), std::string::npos) << out;
+
+  auto read = [&](const char* file) {
+    GDALDatasetUniquePtr ds(GDALDataset::Open((path("out") / file).c_str(),
+                                              GDAL_OF_RASTER | GDAL_OF_READONLY));
+    EXPECT_TRUE(ds) << file;
+    std::vector<float> v(static_cast<std::size_t>(kN) * kN);
+    if (ds) {
+      EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, kN, kN, v.data(), kN, kN,
+                                               GDT_Float32, 0, 0, nullptr),
+                CE_None);
+    }
+    return v;
+  };
+  const std::vector<float> support = read("support.tif");
+  const std::vector<float> medium = read("exceedance_medium.tif");
+  const std::vector<float> strong = read("exceedance_strong.tif");
+  std::size_t assessed = 0;
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    if (support[i] == static_cast<float>(rm::kNodata)) {
+      ASSERT_EQ(medium[i], static_cast<float>(rm::kNodata)) << i;
+      ASSERT_EQ(strong[i], static_cast<float>(rm::kNodata)) << i;
+      continue;
+    }
+    ++assessed;
+    // Float32 of 2/3 and 1/3: the raster stores single precision.
+    ASSERT_EQ(medium[i], static_cast<float>(2.0 / 3.0)) << i;
+    ASSERT_EQ(strong[i], static_cast<float>(1.0 / 3.0)) << i;
+  }
+  EXPECT_GT(assessed, 1000u);  // the band between the lines and 40 m beside them
+  GDALDatasetUniquePtr ds(GDALDataset::Open((path("out") / "exceedance_strong.tif").c_str(),
+                                            GDAL_OF_RASTER | GDAL_OF_READONLY));
+  ASSERT_TRUE(ds);
+  EXPECT_STREQ(ds->GetMetadataItem("ENSEMBLE_MEMBERS"), "3");
+  EXPECT_STREQ(ds->GetMetadataItem("CLASS"), "strong");
+  const std::string js = slurp(path("out") / "ensemble.json");
+  EXPECT_NE(js.find("\"fric=0.4\""), std::string::npos) << js;
+}
+
+TEST_F(MapCommand, EnsembleMemberWithoutEnvelopesIsNamed) {
+  std::ofstream(path("s.toml"), std::ios::app)
+      << "\n[ensemble]\nvary = [\"materials.soil.fric=0.2\"]\n";
+  std::string out, err;
+  EXPECT_NE(run_map(out, err), 0);
+  EXPECT_NE(err.find("ensemble/fric-0.2/west/envelopes.csv"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(path("out") / "ensemble.json"));
+}
+
+TEST_F(MapCommand, EnsembleCannotVaryTheTransects) {
+  std::ofstream(path("s.toml"), std::ios::app)
+      << "\n[ensemble]\nvary = [\"transects[0].spacing_m=1,2\"]\n";
+  std::string out, err;
+  EXPECT_EQ(run_map(out, err), 2);
+  EXPECT_NE(err.find("ensemble.vary[0]"), std::string::npos) << err;
+  EXPECT_NE(err.find("every member is mapped on the same transects"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(path("out") / "deposit_depth.tif"));
 }

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Determinism of batches over MPI ranks (issues 6 and 8): `runout map` on a scenario with two
+# DEM transects and a two-member ensemble (four transect runs: the scenario's two, and two
+# for the member that differs from it), once serially and once with `mpirun -np 2`, gives
+# byte-identical rasters, envelopes and map.json. Each transect's numbers depend only on its
+# inputs and the thread count (1 here), not on the rank that runs it, so any difference is a
+# bug. Also checks that both ranks did run transects, and that a failed rank's error ends
+# the job with a non-zero status instead of leaving the other rank waiting.
+# Usage: map_mpi.sh RUNOUT MPIEXEC SCENARIO OUTDIR
+set -uo pipefail
+runout=$1 mpiexec=$2 scenario=$3 out=$4
+rm -rf "$out"
+mkdir -p "$out"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# CI runs as root; Open MPI refuses that unless told. --oversubscribe: 2 ranks even where
+# fewer slots are detected.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mpi=("$mpiexec" --oversubscribe -np 2)
+
+"$runout" map "$scenario" --out "$out/serial" --threads 1 > "$out/serial.log" 2>&1 \
+  || { cat "$out/serial.log" >&2; fail "serial runout map failed"; }
+"${mpi[@]}" "$runout" map "$scenario" --out "$out/mpi" --threads 1 > "$out/mpi.log" 2>&1 \
+  || { cat "$out/mpi.log" >&2; fail "mpirun -np 2 runout map failed"; }
+
+grep -q '^\[rank 0/2\] .*running it' "$out/mpi.log" || fail "rank 0 ran no transect"
+grep -q '^\[rank 1/2\] .*running it' "$out/mpi.log" || fail "rank 1 ran no transect"
+n=0
+for f in "$out"/serial/*.tif "$out"/serial/*/envelopes.csv "$out"/serial/ensemble/*/*/envelopes.csv; do
+  g=$out/mpi/${f#"$out"/serial/}
+  [[ -f $g ]] || fail "the MPI run has no ${g#"$out"/}"
+  cmp -s "$f" "$g" || fail "${f#"$out"/serial/} differs between the serial and the 2-rank run"
+  n=$((n + 1))
+done
+[[ $n -ge 13 ]] || fail "only $n files compared (expected 9 rasters + 4 envelopes at least)"
+[[ -f $out/serial/exceedance_strong.tif ]] || fail "no exceedance raster"
+diff <(grep -v '"wall_s"' "$out/serial/map.json") <(grep -v '"wall_s"' "$out/mpi/map.json") \
+  || fail "map.json differs between the serial and the 2-rank run"
+
+# A bad scenario under mpirun: every rank reports it and the job ends non-zero, promptly.
+printf '[site]\nname = "bad"\n[run]\nduration_s = -1\n' > "$out/bad.toml"
+if timeout 60 "${mpi[@]}" "$runout" map "$out/bad.toml" --out "$out/bad" > "$out/bad.log" 2>&1; then
+  fail "a bad scenario under mpirun exited 0"
+fi
+grep -q 'duration_s' "$out/bad.log" || { cat "$out/bad.log" >&2; fail "no message naming duration_s"; }
+echo "map over 2 MPI ranks: $n files identical to the serial run"
