@@ -407,7 +407,8 @@ Scenario build(const toml::table& root, const std::filesystem::path& file) {
   sc.map.arrival_threshold_m = sc.output.arrival_threshold_m;  // one option, [output]
   if (pf.present.count("ensemble") > 0) {
     const SectionValues& e = pf.one("ensemble");
-    sc.ensemble = Ensemble{e.texts("vary"), e.boolean("zip")};
+    sc.ensemble = Ensemble{e.texts("vary"), e.boolean("zip"), e.integer("samples"),
+                           e.integer("seed")};
   }
 
   // What kind of scenario: a runout (transects + slope) and/or a lab calibration.

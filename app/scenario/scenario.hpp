@@ -174,6 +174,8 @@ struct MapOptions {
 struct Ensemble {
   std::vector<std::string> vary;  ///< each as a `runout study --vary` argument
   bool zip = false;               ///< pair the vary entries in order instead of the grid
+  std::int64_t samples = 0;       ///< > 0: a Latin hypercube sample of this many members
+  std::int64_t seed = 1;          ///< of the sample
 };
 
 struct Scenario {

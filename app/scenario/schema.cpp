@@ -351,6 +351,12 @@ std::vector<SectionSpec> build() {
     {.key = "ensemble.zip", .kind = K::Bool, .default_value = false,
      .description = "pair the values of the vary entries in order (a sample given member by "
                     "member) instead of taking every combination (a grid)"},
+    {.key = "ensemble.samples", .kind = K::Integer, .default_value = std::int64_t{0},
+     .min = ge(0), .max = le(10000),
+     .description = "0: the members are the given values; N > 0: a Latin hypercube sample of "
+                    "N members, each vary entry then a range 'KEY=LO..HI' (uniform)"},
+    {.key = "ensemble.seed", .kind = K::Integer, .default_value = std::int64_t{1}, .min = ge(0),
+     .description = "seed of the Latin hypercube sample (samples > 0)"},
   }});
   return s;
 }
