@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "app/batch/ranks.hpp"
 #include "app/calibrate/cmd_calibrate.hpp"
@@ -36,6 +37,20 @@ int main(int argc, char** argv) {
   runout::app::add_study_command(app);
   runout::app::add_transect_command(app);
   runout::app::add_validate_command(app);
+  // Only `runout map` spreads its work over MPI ranks; any other command started by mpirun
+  // would run N times over the same files. Every rank checks alike, so none is left waiting.
+  if (const auto rk = runout::batch::ranks(); rk.size > 1) {
+    std::string command;
+    for (int i = 1; i < argc && command.empty(); ++i)
+      if (argv[i][0] != '-') command = argv[i];
+    if (command != "map") {
+      if (rk.root())
+        std::cerr << "runout: invalid input: `runout " << command << "` was started by mpirun "
+                  << "with " << rk.size << " ranks, but only `runout map` runs over MPI ranks; "
+                  << "run it without mpirun\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -42,4 +42,10 @@ if timeout 60 "${mpi[@]}" "$runout" map "$out/bad.toml" --out "$out/bad" > "$out
   fail "a bad scenario under mpirun exited 0"
 fi
 grep -q 'duration_s' "$out/bad.log" || { cat "$out/bad.log" >&2; fail "no message naming duration_s"; }
+# Another command under mpirun would run twice over the same files: refused on every rank.
+if "${mpi[@]}" "$runout" run "$scenario" --out "$out/run" > "$out/run.log" 2>&1; then
+  fail "runout run under mpirun -np 2 exited 0"
+fi
+grep -q 'only `runout map` runs over MPI ranks' "$out/run.log" || { cat "$out/run.log" >&2; fail "no message for runout run under mpirun"; }
+[[ -e $out/run ]] && fail "runout run under mpirun wrote $out/run"
 echo "map over 2 MPI ranks: $n files identical to the serial run"
