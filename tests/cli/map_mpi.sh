@@ -16,10 +16,15 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # fewer slots are detected.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpi=("$mpiexec" --oversubscribe -np 2)
+# Under AddressSanitizer (make test-asan) the Open MPI runtime's own allocations, made by
+# components it dlopens and unloads again, are reported as leaks in "<unknown module>" that
+# no suppression can name; leak checking is therefore off for the processes mpirun starts
+# (memory errors are still caught). The serial runs keep it.
+mpi_env=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 
 "$runout" map "$scenario" --out "$out/serial" --threads 1 > "$out/serial.log" 2>&1 \
   || { cat "$out/serial.log" >&2; fail "serial runout map failed"; }
-"${mpi[@]}" "$runout" map "$scenario" --out "$out/mpi" --threads 1 > "$out/mpi.log" 2>&1 \
+"${mpi_env[@]}" "${mpi[@]}" "$runout" map "$scenario" --out "$out/mpi" --threads 1 > "$out/mpi.log" 2>&1 \
   || { cat "$out/mpi.log" >&2; fail "mpirun -np 2 runout map failed"; }
 
 grep -q '^\[rank 0/2\] .*running it' "$out/mpi.log" || fail "rank 0 ran no transect"
@@ -38,12 +43,12 @@ diff <(grep -v '"wall_s"' "$out/serial/map.json") <(grep -v '"wall_s"' "$out/mpi
 
 # A bad scenario under mpirun: every rank reports it and the job ends non-zero, promptly.
 printf '[site]\nname = "bad"\n[run]\nduration_s = -1\n' > "$out/bad.toml"
-if timeout 60 "${mpi[@]}" "$runout" map "$out/bad.toml" --out "$out/bad" > "$out/bad.log" 2>&1; then
+if timeout 60 "${mpi_env[@]}" "${mpi[@]}" "$runout" map "$out/bad.toml" --out "$out/bad" > "$out/bad.log" 2>&1; then
   fail "a bad scenario under mpirun exited 0"
 fi
 grep -q 'duration_s' "$out/bad.log" || { cat "$out/bad.log" >&2; fail "no message naming duration_s"; }
 # Another command under mpirun would run twice over the same files: refused on every rank.
-if "${mpi[@]}" "$runout" run "$scenario" --out "$out/run" > "$out/run.log" 2>&1; then
+if "${mpi_env[@]}" "${mpi[@]}" "$runout" run "$scenario" --out "$out/run" > "$out/run.log" 2>&1; then
   fail "runout run under mpirun -np 2 exited 0"
 fi
 grep -q 'only `runout map` runs over MPI ranks' "$out/run.log" || { cat "$out/run.log" >&2; fail "no message for runout run under mpirun"; }
