@@ -37,7 +37,7 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   EXPECT_GE(count, 4);
 }
 
-TEST(Scenario, MalinDemoValues) {
+TEST(Scenario, MalinDefaultValues) {
   const Scenario s = load_shipped("malin.toml");
   EXPECT_EQ(s.site.name, "Malin");
   EXPECT_EQ(s.site.crs, "EPSG:32643");
@@ -57,8 +57,12 @@ TEST(Scenario, MalinDemoValues) {
   EXPECT_EQ(m.pb_ten_pa, 153e3);
   EXPECT_EQ(m.pb_fa_deg, 10.0);
   EXPECT_EQ(m.gap_m, 0.1);
-  EXPECT_LT(m.dmin_m, m.dmax_m);
-  EXPECT_GT(m.dmin_m, 0.6);  // demo: coarser than the paper
+  // The default resolution is the knee of docs/speed-vs-error.md (0.5-0.8 m), finer than
+  // the paper's Table 3 (0.6-1.0 m); exact values, as the file states them.
+  EXPECT_EQ(m.dmin_m, 0.5);
+  EXPECT_EQ(m.dmax_m, 0.8);
+  // The bond weakening bracketed at this size (seed 1): 0.9 stands, 0.8 fails.
+  EXPECT_EQ(s.trigger.bond_strength_factor, 0.8);
   ASSERT_TRUE(s.slope);
   EXPECT_EQ(s.slope->material, "malin_field");
   EXPECT_EQ(s.slope->soil_thickness_m, 1.5);
@@ -84,15 +88,15 @@ TEST(Scenario, MalinDemoValues) {
 }
 
 TEST(Scenario, PaperResolutionDiffersOnlyInParticleSizesAndOutput) {
-  const Scenario demo = load_shipped("malin.toml");
+  const Scenario knee = load_shipped("malin.toml");
   const Scenario paper = load_shipped("malin-paper.toml");
   EXPECT_EQ(paper.material("malin_field").dmin_m, 0.6);
   EXPECT_EQ(paper.material("malin_field").dmax_m, 1.0);
   // The trigger's bond weakening is back-analysed per resolution (docs/malin.md: the
   // smallest weakening tested that fails each packing), so it differs too.
-  EXPECT_EQ(demo.trigger.bond_strength_factor, 0.8);
+  EXPECT_EQ(knee.trigger.bond_strength_factor, 0.8);
   EXPECT_EQ(paper.trigger.bond_strength_factor, 0.6);
-  nlohmann::json a = demo.resolved, b = paper.resolved;
+  nlohmann::json a = knee.resolved, b = paper.resolved;
   for (auto* j : {&a, &b}) {
     (*j)["trigger"].erase("bond_strength_factor");
     (*j)["materials"]["malin_field"].erase("dmin_m");
@@ -102,6 +106,25 @@ TEST(Scenario, PaperResolutionDiffersOnlyInParticleSizesAndOutput) {
     j->erase("file");
   }
   EXPECT_EQ(a, b) << nlohmann::json::diff(a, b).dump(1);
+}
+
+// malin-site.toml (`make demo`) keeps the coarser 0.8-1.2 m demo resolution for speed, and
+// its header says it otherwise matches malin.toml in material and trigger: checked here
+// (stations and markers, shifted by 150 m, are checked in tests/maps/test_malin_site.cpp).
+TEST(Scenario, DemoSiteIsCoarserThanTheDefaultAndOtherwiseItsMaterialAndTrigger) {
+  const Scenario knee = load_shipped("malin.toml");
+  const Scenario site = load_shipped("malin-site.toml");
+  EXPECT_EQ(site.material("malin_field").dmin_m, 0.8);
+  EXPECT_EQ(site.material("malin_field").dmax_m, 1.2);
+  EXPECT_GT(site.material("malin_field").dmin_m, knee.material("malin_field").dmin_m);
+  nlohmann::json a = knee.resolved["materials"], b = site.resolved["materials"];
+  for (auto* j : {&a, &b}) {
+    (*j)["malin_field"].erase("dmin_m");
+    (*j)["malin_field"].erase("dmax_m");
+  }
+  EXPECT_EQ(a, b) << nlohmann::json::diff(a, b).dump(1);
+  EXPECT_EQ(knee.resolved["trigger"], site.resolved["trigger"]);
+  EXPECT_EQ(knee.resolved["run"], site.resolved["run"]);
 }
 
 TEST(Scenario, BiaxialScenariosCarryTheirTable) {
