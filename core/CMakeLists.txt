@@ -7,6 +7,7 @@ add_library(runout_core
   simulation_state.cpp
   neighbor_search.cpp
   pore_water.cpp
+  sleep.cpp
 )
 add_library(runout::core ALIAS runout_core)
 target_include_directories(runout_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,8 @@ struct Energy {
   double dissipated_local_damping = 0.0;  ///< PFC local (non-viscous) damping [J]
   double released_bond_breakage = 0.0;  ///< strain energy of bonds when they broke [J]
   double dissipated_pore_drag = 0.0;   ///< linear drag of the pore water (PoreWater::drag) [J]
+  /// Kinetic energy of disks when they were put to sleep (SleepOptions; 0 without) [J]
+  double dissipated_sleep = 0.0;
   double work_walls = 0.0;             ///< work done on the particles by moving walls [J]
   double work_external = 0.0;          ///< work of the external forces (Particles::fx_ext) [J]
   double work_pore_water = 0.0;        ///< work of buoyancy and seepage forces [J]
@@ -24,7 +26,8 @@ struct Energy {
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
   [[nodiscard]] double dissipated() const {
     return dissipated_dashpot + dissipated_friction + dissipated_rolling +
-           dissipated_local_damping + released_bond_breakage + dissipated_pore_drag;
+           dissipated_local_damping + released_bond_breakage + dissipated_pore_drag +
+           dissipated_sleep;
   }
   /// Conserved quantity: constant in time up to integration error.
   [[nodiscard]] double balance() const {

@@ -155,6 +155,18 @@ void Simulation::rebuild() {
     std::iota(sorted.begin(), sorted.end(), 0u);
   }
 
+  // Sleep states follow the re-ordering.
+  if (reorder && asleep_.size() == n) {
+    std::vector<std::uint8_t> a(n);
+    std::vector<std::uint32_t> c(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      a[k] = asleep_[old_index[k]];
+      c[k] = calm_[old_index[k]];
+    }
+    asleep_.swap(a);
+    calm_.swap(c);
+  }
+
   // Bonds follow the re-ordering.
   if (reorder && !bonds_.i.empty()) {
     std::vector<std::uint32_t> new_index(n);
@@ -349,6 +361,7 @@ void Simulation::rebuild() {
   max_disp_ = 0.0;
   wall_shift_ = 0.0;
   needs_rebuild_ = false;
+  skip_valid_ = false;  // new lists, zeroed force buffers: the next step computes everything
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
   for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_, &blk_ext_})
     v->resize(std::max(v->size(), nb), 0.0);

@@ -208,6 +208,7 @@ Simulation::Simulation(Particles particles, Walls walls, MaterialTable materials
   }
   wall_fx_.assign(w_.polyline_count(), 0.0);
   wall_fy_.assign(w_.polyline_count(), 0.0);
+  set_sleep(s_.sleep);
 
   // Initial overlaps beyond the tolerance are refused: they would release spurious energy.
   rebuild();
@@ -242,6 +243,7 @@ void Simulation::set_wall_velocity(int k, double vx, double vy) {
     throw InputError("wall " + std::to_string(k) + " does not exist");
   w_.velocity_x[k] = vx;
   w_.velocity_y[k] = vy;
+  wake_all();
 }
 
 void Simulation::set_external_force(std::uint32_t id, double fx, double fy) {
@@ -255,6 +257,7 @@ void Simulation::set_external_force(std::uint32_t id, double fx, double fy) {
     if (p_.id[i] == id) {
       p_.fx_ext[i] = fx;
       p_.fy_ext[i] = fy;
+      wake_all();
       return;
     }
   throw InputError("external force: no particle with id " + std::to_string(id));
@@ -263,6 +266,7 @@ void Simulation::set_external_force(std::uint32_t id, double fx, double fy) {
 void Simulation::set_gravity(double gx, double gy) {
   s_.gravity_x = gx;
   s_.gravity_y = gy;
+  wake_all();
 }
 
 void Simulation::wall_force(int k, double& fx, double& fy) const {
@@ -326,6 +330,7 @@ void Simulation::step_impl() {
   if (!bonds_.i.empty()) bond_pass();
   particle_pass<L, Rolling, E, true>();      // eq. 3: second half kick
   if (!bonds_.i.empty()) remove_failed_bonds();
+  if (s_.sleep.enabled) sleep_update();
   time_ += dt_;
   ++stats_.steps;
 }
@@ -344,8 +349,10 @@ void Simulation::drift() {
   const double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  // Half kick and drift of particle i; returns its squared speed.
+  const std::uint8_t* __restrict sl = sleeping_ > 0 ? asleep_.data() : nullptr;
+  // Half kick and drift of particle i; returns its squared speed. Sleeping disks stay.
   auto kick_drift = [=](std::int64_t i) {
+    if (sl != nullptr && sl[i]) return 0.0;
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
     vy[i] += h * (fy[i] * im[i] + gy * mobile);
@@ -467,7 +474,11 @@ void Simulation::pair_pass() {
     e_roll_out += e_roll;
   };
 
+  // Blocks whose pairs all join two still disks keep their forces and history: recomputing
+  // them would give the same values (no relative motion, no increment, no dissipation).
+  const std::uint8_t* skip = skip_valid_ ? pair_skip_.data() : nullptr;
   for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
+    if (skip != nullptr && skip[b]) return;
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
@@ -528,6 +539,17 @@ void Simulation::particle_pass() {
   const double* __restrict omj = pairs_.out_mj.data();
   const std::uint32_t* __restrict wstart = wc_.start.data();
   const bool has_bonds = !bonds_.start.empty();
+  // Sleeping: a quiet disk (asleep, with still partners only, see sleep_flags()) keeps its
+  // force and moment, and its wall reaction is taken from the cache written when it was
+  // last evaluated (sleep_wfx_, one polyline at most).
+  const std::uint8_t* __restrict quiet = skip_valid_ ? quiet_.data() : nullptr;
+  const std::uint8_t* __restrict sl = sleeping_ > 0 ? asleep_.data() : nullptr;
+  const bool cache = s_.sleep.enabled;
+  if (cache) {
+    sleep_wfx_.resize(n);
+    sleep_wfy_.resize(n);
+    sleep_wpoly_.resize(n);
+  }
   std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
   std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
 
@@ -538,7 +560,16 @@ void Simulation::particle_pass() {
     double* wfy = blk_wfy.data() + b * npoly;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
+      if (quiet != nullptr && quiet[i]) {
+        if (sleep_wpoly_[i] >= 0) {
+          wfx[sleep_wpoly_[i]] += sleep_wfx_[i];
+          wfy[sleep_wpoly_[i]] += sleep_wfy_[i];
+        }
+        continue;
+      }
       double fx = 0.0, fy = 0.0, mz = 0.0;
+      double my_wfx = 0.0, my_wfy = 0.0;  // wall reaction of this disk (cache)
+      std::int32_t my_poly = -1;          // its polyline; -2 = more than one
       for (std::uint32_t q = row_start[i]; q < row_start[i + 1]; ++q) {
         fx += ofx[q];
         fy += ofy[q];
@@ -643,6 +674,15 @@ void Simulation::particle_pass() {
           mz += ai * c.fs + c.m_roll;
           wfx[poly] -= fxi;
           wfy[poly] -= fyi;
+          if (cache) {
+            if (my_poly == -1 || my_poly == poly) {
+              my_poly = poly;
+              my_wfx -= fxi;
+              my_wfy -= fyi;
+            } else {
+              my_poly = -2;
+            }
+          }
           if constexpr (E) {
             e_dash += c.e_dashpot;
             e_fric += c.e_friction;
@@ -675,8 +715,13 @@ void Simulation::particle_pass() {
       pfx[i] = fx;
       pfy[i] = fy;
       pmz[i] = mz;
+      if (cache) {
+        sleep_wfx_[i] = my_wfx;
+        sleep_wfy_[i] = my_wfy;
+        sleep_wpoly_[i] = my_poly;
+      }
       if constexpr (Integrate) {
-        if (mobile) {
+        if (mobile && !(sl != nullptr && sl[i])) {
           pvx[i] += h * (fx * im + gx);
           pvy[i] += h * (fy * im + gy);
           pw[i] += h * mz * pii[i];
@@ -746,6 +791,7 @@ std::size_t Simulation::install_bonds(double gap_m) {
   bonds_.failed.resize(nb, 0);
   build_bond_index();
   forces_ready_ = false;
+  wake_all();
   return added;
 }
 
@@ -769,8 +815,11 @@ void Simulation::bond_pass() {
   // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
   const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
   const double dt = dt_;
+  // A bond between two still disks keeps its state (no increment, it cannot fail anew).
+  const std::uint8_t* still = skip_valid_ && sleeping_ > 0 ? asleep_.data() : nullptr;
   for_each_index(nb, nb >= s_.parallel_min, [&](std::int64_t k) {
     const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
+    if (still != nullptr && still[i] == 2 && still[j] == 2) return;
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
     const double ri = p_.radius[i], rj = p_.radius[j];
@@ -841,12 +890,14 @@ void Simulation::set_friction(MaterialTable materials) {
   rolling_ = rolling;
   dt_crit_ = dt_crit;
   mat_ = std::move(materials);
+  wake_all();
 }
 
 void Simulation::scale_bond_strength(double factor) {
   if (!(std::isfinite(factor) && factor >= 0.0))
     throw InputError("bond strength factor = " + num(factor) + " is invalid; need a finite value >= 0");
   for (double& f : bonds_.strength) f *= factor;
+  wake_all();
 }
 
 void Simulation::remove_failed_bonds() {
@@ -865,6 +916,8 @@ void Simulation::remove_failed_bonds() {
       b.id_j = p_.id[j];
       b.mode = bonds_.failed[k];
       breaks_.push_back(b);
+      wake(i);
+      wake(j);
       continue;
     }
     if (kept != k) {
@@ -874,6 +927,11 @@ void Simulation::remove_failed_bonds() {
       bonds_.fs[kept] = bonds_.fs[k];
       bonds_.mb[kept] = bonds_.mb[k];
       bonds_.strength[kept] = bonds_.strength[k];
+      // The outputs too: a bond between sleeping disks is not recomputed (core/sleep.cpp).
+      bonds_.out_fx[kept] = bonds_.out_fx[k];
+      bonds_.out_fy[kept] = bonds_.out_fy[k];
+      bonds_.out_mi[kept] = bonds_.out_mi[k];
+      bonds_.out_mj[kept] = bonds_.out_mj[k];
     }
     ++kept;
   }
@@ -933,7 +991,9 @@ void Simulation::attraction_pass() {
     }
   };
 
+  const std::uint8_t* skip = skip_valid_ ? pair_skip_.data() : nullptr;  // as pair_pass
   for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
+    if (skip != nullptr && skip[b]) return;
     const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
     const std::size_t q1 = std::min(np, q0 + kBlock);
     if (nm == 1) {
@@ -976,6 +1036,7 @@ void Simulation::set_pore_water(PoreWater w) {
   pw_ = std::move(w);
   pore_ = true;
   forces_ready_ = false;
+  wake_all();
 }
 
 void Simulation::clear_pore_water() {
@@ -984,6 +1045,7 @@ void Simulation::clear_pore_water() {
   std::vector<double>().swap(pore_fx_);
   std::vector<double>().swap(pore_fy_);
   forces_ready_ = false;
+  wake_all();
 }
 
 void Simulation::pore_pass() {
@@ -1003,10 +1065,12 @@ void Simulation::pore_pass() {
   const PoreWater::Seepage mode = pw_.seepage;
   const double dt = dt_;
   const bool e = s_.track_energy;
+  const std::uint8_t* still = skip_valid_ && sleeping_ > 0 ? asleep_.data() : nullptr;
   for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     double work = 0.0, dissipated = 0.0;
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
+      if (still != nullptr && still[i] == 2) continue;  // at rest in place: the same forces, no work
       double fx = 0.0, fy = 0.0;
       double ys = 0.0, tx = 1.0, ty = 0.0;
       if (has_surface) phreatic_surface(pw_, p_.x[i], ys, tx, ty);

@@ -17,6 +17,27 @@
 
 namespace runout::core {
 
+/// Sleeping (off by default; core/sleep.cpp): a movable disk at rest, with all its contacts
+/// at rest, is frozen (no integration). Pairs of two frozen disks, their bonds, pore-water
+/// forces and wall contacts are not recomputed: their stored forces and history are what a
+/// recomputation would give, and awake neighbours still feel them. A disk is at rest in a
+/// step when |v| and |omega| r are below the sleep speed and the unbalanced force |F + m g|
+/// and moment |M|/r are below half of force_ratio m|g| (looked at every 8th step); it falls
+/// asleep after `steps` such steps in a row when every disk it touches or is bonded to has too (or sleeps, or is
+/// fixed). It wakes when the unbalanced force or moment on it exceeds force_ratio m|g| (a
+/// neighbour pushes or lets go), when a disk faster than the sleep speed comes within the
+/// neighbour-list distance (R_i + R_j + skin), when one of its bonds breaks, when a touching
+/// disk woke for one of these reasons, or when a wall it may touch moves. Every disk wakes
+/// when the scene changes (wake_all(): gravity, friction, pore water, bond strength, external
+/// forces, wall velocities, invalidate()); call wake_all() after changing particles by hand.
+struct SleepOptions {
+  bool enabled = false;
+  /// Speed [m/s] below which a disk counts as at rest (also |omega| r); 0 = 0.01 |g| dt.
+  double speed_m_s = 0.0;
+  std::uint32_t steps = 200;  ///< consecutive steps at rest before a disk may sleep [-]
+  double force_ratio = 0.05;  ///< wake above this unbalanced force / weight; sleep below half [-]
+};
+
 struct Settings {
   ContactLaw law = ContactLaw::Linear;
   double dt = 0.0;               ///< time step [s]; 0 = dt_safety * stable limit
@@ -34,12 +55,15 @@ struct Settings {
   /// smaller than the cost of waking and joining a second one. Results do not depend on
   /// the thread count, so this changes only the speed.
   std::int64_t parallel_min = 4096;
+  SleepOptions sleep;  ///< sleeping disks at rest (off by default)
 };
 
 /// Counters of the neighbour search, for diagnostics and benchmarks.
 struct SearchStats {
   std::uint64_t rebuilds = 0;
   std::uint64_t steps = 0;
+  std::uint64_t fell_asleep = 0;  ///< disks that fell asleep (a disk may sleep many times)
+  std::uint64_t woke = 0;         ///< disks woken (not counting wake_all())
 };
 
 class Simulation {
@@ -78,6 +102,15 @@ class Simulation {
   [[nodiscard]] Energy energy() const;
   /// Number of particle-particle and particle-wall contacts in touch.
   [[nodiscard]] std::size_t contact_count() const;
+
+  /// Sleeping (SleepOptions): changes the options and wakes every disk. Throws InputError.
+  void set_sleep(const SleepOptions& o);
+  /// Wakes every sleeping disk (they continue from rest).
+  void wake_all();
+  [[nodiscard]] bool asleep(std::size_t i) const { return !asleep_.empty() && asleep_[i] != 0; }
+  [[nodiscard]] std::size_t sleeping_count() const { return sleeping_; }
+  /// The speed below which a disk counts as at rest [m/s] (speed_m_s or 0.01 |g| dt).
+  [[nodiscard]] double sleep_speed() const;
 
   /// Sets the rigid translation velocity of wall polyline k [m/s].
   void set_wall_velocity(int k, double vx, double vy);
@@ -127,7 +160,7 @@ class Simulation {
   void visit_state(StateVisitor& v);
 
   /// Marks the contact store stale (call after moving particles or changing radii by hand).
-  void invalidate() { needs_rebuild_ = true; forces_ready_ = false; }
+  void invalidate() { needs_rebuild_ = true; forces_ready_ = false; wake_all(); }
 
  private:
   template <class F>
@@ -149,6 +182,9 @@ class Simulation {
   void build_bond_index();
   void rebuild();
   void build_wall_grid();
+  void sleep_update();
+  void sleep_flags();
+  void wake(std::size_t i);
 
   Particles p_;
   Walls w_;
@@ -192,6 +228,18 @@ class Simulation {
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_, blk_damping_, blk_walls_, blk_ext_;
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
+
+  // Sleeping (SleepOptions). All empty while sleeping is off.
+  std::vector<std::uint8_t> asleep_;     ///< N: 1 = frozen
+  std::vector<std::uint32_t> calm_;      ///< N: consecutive steps at rest
+  std::vector<std::uint8_t> pair_skip_;  ///< pair blocks: every pair joins two still disks
+  std::vector<std::uint8_t> quiet_;      ///< N: asleep, still partners only: particle_pass skips it
+  std::vector<double> sleep_wfx_, sleep_wfy_;  ///< N: wall reaction of the disk at its last evaluation [N]
+  std::vector<std::int32_t> sleep_wpoly_;      ///< N: its polyline, -1 none, -2 several
+  std::uint64_t flags_age_ = 0;          ///< steps since sleep_flags() last ran
+  std::vector<std::uint8_t> woke_;       ///< N: scratch, woken this step
+  std::size_t sleeping_ = 0;
+  bool skip_valid_ = false;  ///< pair_skip_ and quiet_ describe the current lists and states
 };
 
 /// Stable time-step limit [s] for the scene: min over particles of sqrt(m/k_tran) and

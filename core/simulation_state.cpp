@@ -14,7 +14,7 @@ void visit_energy(StateVisitor& v, const char* name, Energy& e) {
   double* f[] = {&e.kinetic_translational, &e.kinetic_rotational, &e.potential, &e.strain,
                  &e.potential_attraction, &e.dissipated_dashpot, &e.dissipated_friction,
                  &e.dissipated_rolling, &e.dissipated_local_damping, &e.released_bond_breakage,
-                 &e.dissipated_pore_drag, &e.work_walls, &e.work_external, &e.work_pore_water};
+                 &e.dissipated_pore_drag, &e.dissipated_sleep, &e.work_walls, &e.work_external, &e.work_pore_water};
   constexpr std::size_t n = sizeof f / sizeof f[0];
   std::vector<double> a(n);
   for (std::size_t k = 0; k < n; ++k) a[k] = *f[k];
@@ -162,6 +162,23 @@ void Simulation::visit_state(StateVisitor& v) {
   v.item("pore.fy", pore_fy_);
   visit_energy(v, "dissipated", dissipated_);
   v.item("wall_fx", wall_fx_);
+  // Sleeping (empty while off), with the skip flags so that a restored run skips the same work.
+  v.scalar("sleep.enabled", s_.sleep.enabled);
+  v.scalar("sleep.speed", s_.sleep.speed_m_s);
+  v.scalar("sleep.steps", s_.sleep.steps);
+  v.scalar("sleep.force_ratio", s_.sleep.force_ratio);
+  v.item("sleep.asleep", asleep_);
+  v.item("sleep.calm", calm_);
+  v.item("sleep.pair_skip", pair_skip_);
+  v.item("sleep.quiet", quiet_);
+  v.item("sleep.wall_fx", sleep_wfx_);
+  v.item("sleep.wall_fy", sleep_wfy_);
+  v.item("sleep.wall_poly", sleep_wpoly_);
+  v.scalar("sleep.flags_age", flags_age_);
+  v.scalar("sleep.count", sleeping_);
+  v.scalar("sleep.skip_valid", skip_valid_);
+  v.scalar("stats.fell_asleep", stats_.fell_asleep);
+  v.scalar("stats.woke", stats_.woke);
   v.item("wall_fy", wall_fy_);
   if (v.loading()) {
     if (p_.x.size() != p_.id.size() || p_.radius.size() != p_.x.size())

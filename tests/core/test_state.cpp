@@ -102,3 +102,42 @@ TEST(State, RestoredSimulationContinuesBitForBit) {
   EXPECT_EQ(ea.balance(), eb.balance());
   EXPECT_EQ(ea.dissipated(), eb.dissipated());
 }
+
+// Sleeping (core/sleep.cpp): a pile that settles and partly sleeps, saved while disks sleep,
+// then struck by a falling disk that wakes it. The restored run continues bit for bit (the
+// sleep states, rest counters, skip flags and wall-reaction cache are part of the state).
+TEST(State, RestoredSleepingSimulationContinuesBitForBit) {
+  auto scene = [] {
+    Material mat = linear_material(2e7, 0.3, 0.2, 1570.0);
+    Particles p;
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 6; ++i) p.add(0.55 + i + 0.05 * (j % 2), 0.51 + j, 0.4 + 0.02 * ((i * 7 + j * 3) % 5), 1570.0);
+    p.add(2.3, 200.0, 0.45, 1570.0);  // falls 195 m: strikes after about 6.3 s
+    Walls w;
+    w.add_polyline({0.0, 0.0, 6.2, 6.2}, {210.0, 0.0, 0.0, 210.0});
+    Settings s;
+    s.local_damping = 0.5;  // the stacked columns collapse and settle within about 5.5 s
+    s.sleep.enabled = true;
+    s.sleep.speed_m_s = 0.05;  // loose, so that disks sleep soon after
+    s.sleep.steps = 50;
+    return Simulation(p, w, table_of(mat), s);
+  };
+  Simulation a = scene();
+  a.run(6500);
+  ASSERT_GT(a.sleeping_count(), 0u) << "disks should sleep before the checkpoint";
+  MemoryState saved;
+  a.visit_state(saved);
+  a.run(3000);
+  EXPECT_GT(a.stats().woke, 0u);
+
+  Simulation b = scene();
+  saved.load = true;
+  b.visit_state(saved);
+  b.run(3000);
+  EXPECT_EQ(a.particles().x, b.particles().x);
+  EXPECT_EQ(a.particles().y, b.particles().y);
+  EXPECT_EQ(a.particles().vx, b.particles().vx);
+  EXPECT_EQ(a.sleeping_count(), b.sleeping_count());
+  EXPECT_EQ(a.stats().woke, b.stats().woke);
+  EXPECT_EQ(a.energy().balance(), b.energy().balance());
+}
