@@ -60,6 +60,8 @@ nlohmann::json transect_summary(const scenario::Scenario& sc, const TransectRun&
   j["simulated_s"] = r.simulated_s;
   j["stop_reason"] = r.stop_reason;
   j["wall_s"] = r.wall_s;
+  j["runout_wall_s"] = r.runout_wall_s;
+  j["sleep"] = {{"on", sc.run.sleep}, {"fell_asleep", r.fell_asleep}, {"woke", r.woke}};
   j["resumed"] = r.resumed;
   j["trigger"] = r.trigger;
   j["material_parts_not_modelled"] = r.setup.unsupported;

@@ -143,6 +143,16 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
                                          {}}
                 : profiles::settle(r.slope, run_table, so);
   core::Simulation& sim = settled.sim;
+  // Sleeping is a runout-stage option (settling runs without it); a resumed run restores
+  // the sleep state with the checkpoint below.
+  {
+    core::SleepOptions sl;
+    sl.enabled = sc.run.sleep;
+    sl.speed_m_s = sc.run.sleep_speed_m_s;
+    sl.steps = sc.run.sleep_steps;
+    sl.force_ratio = sc.run.sleep_force_ratio;
+    sim.set_sleep(sl);
+  }
   if (!r.resumed) {
     r.settle = settled.report;
     r.settle_worst_from_m = packed_x.at(r.settle.max_displacement_id);
@@ -285,6 +295,9 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
       if (ckpt_every > 0.0 && seconds_since(last_ckpt) >= ckpt_every) write_ckpt();
     }
   }
+  r.runout_wall_s = seconds_since(loop_start);
+  r.fell_asleep = sim.stats().fell_asleep;
+  r.woke = sim.stats().woke;
   r.steps = step;
   r.simulated_s = t_after();
   r.complete = r.stop_reason != "step limit";

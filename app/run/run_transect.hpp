@@ -51,6 +51,9 @@ struct TransectRun {
   double simulated_s = 0.0;          ///< after the trigger [s]
   std::string stop_reason;           ///< "duration", "at rest", "step limit"
   double wall_s = 0.0;               ///< this process's wall time for the transect [s]
+  double runout_wall_s = 0.0;        ///< of which the runout loop after the trigger [s]
+  std::uint64_t fell_asleep = 0;     ///< disks put to sleep during the runout (run.sleep)
+  std::uint64_t woke = 0;            ///< sleeping disks woken during the runout
   bool resumed = false;
   bool complete = false;             ///< false when stopped by RunControl::stop_after_steps
   std::size_t escaped = 0;          ///< disks that left the domain and were frozen there

@@ -260,6 +260,10 @@ Run read_run(const SectionValues& sv) {
   r.settle_fric = sv.number("settle_fric");
   r.settle_rr_fric = sv.number("settle_rr_fric");
   r.max_particles = sv.integer("max_particles");
+  r.sleep = sv.boolean("sleep");
+  r.sleep_speed_m_s = sv.number("sleep_speed_m_s");
+  r.sleep_steps = static_cast<std::uint32_t>(sv.integer("sleep_steps"));
+  r.sleep_force_ratio = sv.number("sleep_force_ratio");
   return r;
 }
 

@@ -119,6 +119,10 @@ struct Run {
   double dry_hold_s = 0.0;          ///< dry hold after bonding, before the trigger [s]
   double checkpoint_every_s = 0.0;  ///< wall-clock seconds between checkpoints; 0 = none
   std::int64_t max_particles = 0;   ///< estimated particles per transect above this are refused
+  bool sleep = false;               ///< sleeping disks at rest during the runout (core::SleepOptions)
+  double sleep_speed_m_s = 0.0;     ///< 0 = 0.01 |g| dt
+  std::uint32_t sleep_steps = 0;
+  double sleep_force_ratio = 0.0;
 };
 
 struct Output {

@@ -211,6 +211,21 @@ std::vector<SectionSpec> build() {
                     "check that it stands"},
     {.key = "run.local_damping", .kind = K::Number, .default_value = ks.local_damping,
      .min = ge(0), .max = lt(1), .description = "PFC local damping during the runout"},
+    {.key = "run.sleep", .kind = K::Bool, .default_value = ks.sleep.enabled,
+     .description = "during the runout, freeze disks that are at rest with all their contacts "
+                    "and skip their contact forces; they wake when pushed, approached by a moving "
+                    "disk, or when a bond of theirs breaks (docs/kernel.md, Sleeping)"},
+    {.key = "run.sleep_speed_m_s", .unit = "m/s", .kind = K::Number,
+     .default_value = ks.sleep.speed_m_s, .min = ge(0),
+     .description = "a disk counts as at rest below this speed (and spin x radius); "
+                    "0 = 0.01 x gravity x time step"},
+    {.key = "run.sleep_steps", .kind = K::Integer,
+     .default_value = std::int64_t{ks.sleep.steps}, .min = ge(1), .max = le(4'000'000'000.0),
+     .description = "steps a disk and every disk it touches must stay at rest before it sleeps"},
+    {.key = "run.sleep_force_ratio", .kind = K::Number, .default_value = ks.sleep.force_ratio,
+     .min = gt(0), .max = le(1),
+     .description = "a sleeping disk wakes when its unbalanced force (or moment / radius) "
+                    "exceeds this fraction of its weight; it sleeps only below half of it"},
     {.key = "run.gravity_m_s2", .unit = "m/s^2", .kind = K::Number,
      .default_value = -ks.gravity_y, .min = gt(0), .description = "gravitational acceleration"},
     {.key = "run.checkpoint_every_s", .unit = "s", .kind = K::Number, .default_value = 120.0,

@@ -13,8 +13,8 @@ same() {  # the result files of two runs must be identical
     cmp "$1/tiny/$f" "$2/tiny/$f" || fail "$f differs between $1 and $2"
   done
   # transect.json: identical but for the wall time and the resumed flag (one key a line).
-  diff <(grep -v '"wall_s"\|"resumed"' "$1/tiny/transect.json") \
-       <(grep -v '"wall_s"\|"resumed"' "$2/tiny/transect.json") || fail "transect.json differs"
+  diff <(grep -v 'wall_s"\|"resumed"' "$1/tiny/transect.json") \
+       <(grep -v 'wall_s"\|"resumed"' "$2/tiny/transect.json") || fail "transect.json differs"
 }
 
 "$runout" run "$scenario" --out "$out/straight" --threads 1 --quiet

@@ -11,8 +11,8 @@ for k in 1 2; do
   "$runout" run "$scenario" --out "$out/$k" --threads 2 --quiet > /dev/null 2>&1 || fail "run $k failed"
 done
 # summary.json is written by nlohmann::json with one key a line: dropping the wall-time lines
-# leaves every number of the results.
-diff <(grep -v '"wall_s"' "$out/1/summary.json") <(grep -v '"wall_s"' "$out/2/summary.json") \
+# (wall_s, runout_wall_s) leaves every number of the results.
+diff <(grep -v 'wall_s"' "$out/1/summary.json") <(grep -v 'wall_s"' "$out/2/summary.json") \
   || fail "summary.json differs between two runs of the same scenario"
 grep -q '"front_station_m"' "$out/1/summary.json" || fail "summary.json holds no transect result"
 for f in envelopes.csv series.csv; do
