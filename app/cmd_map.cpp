@@ -212,11 +212,10 @@ maps::RasteriseOptions rasterise_options(const scenario::MapOptions& mo) {
 }
 
 // The metadata every raster of the scenario's maps carries.
-maps::Metadata map_metadata(const scenario::Scenario& sc, const MapSetup& setup,
-                            const std::vector<maps::MapTransect>& mts) {
+maps::Metadata map_metadata(const scenario::Scenario& sc, const MapSetup& setup) {
   const scenario::MapOptions& mo = sc.map;
   std::string ids;
-  for (const auto& m : mts) ids += (ids.empty() ? "" : ",") + m.id;
+  for (const auto& l : setup.lines) ids += (ids.empty() ? "" : ",") + l.id;
   return {
       {"RUNOUT_VERSION", "runout 0.1.0"},
       {"SCENARIO_FILE", sc.file.string()},
@@ -239,15 +238,13 @@ maps::Metadata map_metadata(const scenario::Scenario& sc, const MapSetup& setup,
   };
 }
 
-}  // namespace
-
-int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
-  const scenario::Scenario sc = scenario::load_scenario(a.scenario);
+// The maps of the scenario's own runs (the envelopes `ensure` gives) into dir; `skipped`
+// lists the transects prepare_map skipped, for map.json.
+int write_maps(const scenario::Scenario& sc, const MapSetup& setup, const nlohmann::json& skipped,
+               const EnsureTransectResults& ensure, const fs::path& dir) {
   const scenario::MapOptions& mo = sc.map;
-  const fs::path dir(a.out);
   nlohmann::json report;
-  report["skipped"] = nlohmann::json::array();
-  const MapSetup setup = prepare_map(sc, report["skipped"]);
+  report["skipped"] = skipped;
   const fs::path& dem = setup.dem;
   const maps::Grid& grid = setup.grid;
   const maps::IntensityRules& rules = setup.rules;
@@ -256,7 +253,7 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
   const maps::HazardRasters r = maps::rasterise(mts, grid, rules, rasterise_options(mo));
 
   // Metadata on every raster.
-  const maps::Metadata md = map_metadata(sc, setup, mts);
+  const maps::Metadata md = map_metadata(sc, setup);
   make_output_dir(dir);
   struct Out {
     const char* file;
@@ -344,6 +341,15 @@ int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
   return 0;
 }
 
+}  // namespace
+
+int run_map(const MapArgs& a, const EnsureTransectResults& ensure) {
+  const scenario::Scenario sc = scenario::load_scenario(a.scenario);
+  nlohmann::json skipped = nlohmann::json::array();
+  const MapSetup setup = prepare_map(sc, skipped);
+  return write_maps(sc, setup, skipped, ensure, a.out);
+}
+
 namespace {
 
 struct BatchArgs {
@@ -361,7 +367,6 @@ int write_ensemble_maps(const scenario::Scenario& sc, const MapSetup& setup,
   const scenario::MapOptions& mo = sc.map;
   maps::ExceedanceCounter counter(setup.rules, setup.grid.cells());
   nlohmann::json members_json = nlohmann::json::array();
-  std::vector<maps::MapTransect> first;
   for (std::size_t m = 0; m < members.size(); ++m) {
     const auto& mb = members[m];
     const std::vector<maps::MapTransect> mts =
@@ -370,7 +375,6 @@ int write_ensemble_maps(const scenario::Scenario& sc, const MapSetup& setup,
             if (setup.lines[l].id == id) return member_dirs[m][l] / "envelopes.csv";
           throw std::logic_error("ensemble: no line " + id);
         });
-    if (first.empty()) first = mts;
     const maps::HazardRasters r = maps::rasterise(mts, setup.grid, setup.rules, rasterise_options(mo));
     counter.add(r.intensity);
     nlohmann::json j{{"member", mb.number}, {"label", mb.label}, {"assessed_cells", r.assessed_cells}};
@@ -398,7 +402,7 @@ int write_ensemble_maps(const scenario::Scenario& sc, const MapSetup& setup,
     members_json.push_back(j);
   }
 
-  maps::Metadata md = map_metadata(sc, setup, first);
+  maps::Metadata md = map_metadata(sc, setup);
   std::string vary;
   for (const auto& v : sc.ensemble->vary) vary += (vary.empty() ? "" : "; ") + v;
   md.emplace_back("ENSEMBLE_VARY", vary);
@@ -526,7 +530,7 @@ int run_map_batch(const BatchArgs& args) {
     std::cerr << "runout map: the scenario's own transects did not all finish: no map written\n";
     return 1;
   }
-  rc = std::max(rc, run_map(a, existing_results(dir, a.scenario)));
+  rc = std::max(rc, write_maps(sc, setup, skipped, existing_results(dir, a.scenario), dir));
   if (!members.empty()) {
     if (!failed.empty()) {
       std::cerr << "runout map: ensemble members did not all finish: no exceedance raster "

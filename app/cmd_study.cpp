@@ -7,7 +7,6 @@
 
 #include <omp.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -19,9 +18,9 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "app/batch/transect_batch.hpp"
 #include "app/limits.hpp"
 #include "app/output_files.hpp"
-#include "app/run/run_outputs.hpp"
 #include "app/run/run_transect.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/study/study.hpp"
@@ -59,7 +58,7 @@ bool finished_with(const std::filesystem::path& dir, const std::string& digest) 
 
 struct Planned {
   study::Variant variant;
-  scenario::Scenario sc;
+  std::shared_ptr<const scenario::Scenario> sc;
   std::vector<run::TransectInput> inputs;
 };
 
@@ -131,7 +130,8 @@ int run_study(const StudyOptions& o) {
                                            fmt::join(o.only, ", "), file.string()));
       inputs = std::move(kept);
     }
-    plan.push_back({std::move(v), std::move(sc), std::move(inputs)});
+    plan.push_back({std::move(v), std::make_shared<const scenario::Scenario>(std::move(sc)),
+                    std::move(inputs)});
   }
   std::set<std::string> folders;
   for (const auto& p : plan)
@@ -184,9 +184,9 @@ int run_study(const StudyOptions& o) {
     std::vector<run::TransectInput> to_run;
     for (const auto& t : p.inputs)
       if (!finished_with(std::filesystem::path(o.out) / p.variant.folder / t.id,
-                         run::run_digest(p.sc, t.id)))
+                         run::run_digest(*p.sc, t.id)))
         to_run.push_back(t);
-    check_run_limits(p.sc, to_run);
+    check_run_limits(*p.sc, to_run);
   }
 
   const int threads = o.threads > 0 ? o.threads : base.run.threads;
@@ -194,52 +194,37 @@ int run_study(const StudyOptions& o) {
   st.threads = omp_get_max_threads();
   const std::filesystem::path out(o.out);
   make_output_dir(out);
+  // Every variant's transects as one batch (app/batch/transect_batch.hpp): a finished run
+  // with the same inputs is reused, a checkpoint continued, a failure reported.
+  std::vector<batch::TransectJob> jobs;
+  for (const Planned& p : plan)
+    for (const run::TransectInput& in : p.inputs)
+      jobs.push_back({fmt::format("variant {}/{} ({}) {}", p.variant.number, plan.size(),
+                                  p.variant.label, in.id),
+                      p.sc, in, out / p.variant.folder / in.id});
+  const std::vector<batch::JobOutcome> outcomes = batch::run_transect_jobs(jobs, o.quiet);
   bool failures = false;
-  for (Planned& p : plan) {
-    study::Variant& v = p.variant;
+  std::size_t job = 0;
+  for (Planned& p : plan)
     for (const run::TransectInput& in : p.inputs) {
-      const std::filesystem::path dir = out / v.folder / in.id;
-      const std::string head = fmt::format("variant {}/{} ({}) {}", v.number, plan.size(), v.label, in.id);
+      const batch::JobOutcome& oc = outcomes[job];
+      const std::filesystem::path dir = jobs[job++].dir;
       study::TransectResult tr;
       tr.id = in.id;
-      try {
-        const bool reuse = finished_with(dir, run::run_digest(p.sc, in.id));
-        if (reuse) {
-          if (!o.quiet) std::cerr << head << ": finished earlier with the same inputs, reused\n";
-        } else {
-          make_output_dir(dir);
-          run::RunControl rc;
-          rc.resume = true;  // a checkpoint with the same inputs is continued
-          auto last = std::chrono::steady_clock::now();
-          rc.progress = [&](const run::Progress& pr) {
-            if (o.quiet) return;
-            const auto now = std::chrono::steady_clock::now();
-            if (pr.stage != "running") {
-              std::cerr << head << ": " << pr.stage << "\n";
-            } else if (std::chrono::duration<double>(now - last).count() >= 10.0) {
-              std::cerr << fmt::format("{}: t = {:.1f} of {:.0f} s\n", head, pr.t_s, pr.duration_s);
-              last = now;
-            }
-          };
-          const run::TransectRun r = run::run_transect(p.sc, in, dir, rc);
-          run::write_transect_outputs(p.sc, r, dir);
-          std::error_code ec;
-          std::filesystem::remove(dir / "checkpoint.h5", ec);
-          if (!o.quiet)
-            std::cerr << fmt::format("{}: {} particles, {:.1f} s wall\n", head,
-                                     r.slope.particles.size(), r.wall_s);
+      tr.error = oc.error;
+      if (oc.ok) {
+        try {
+          tr = study::read_transect_result(dir);
+          tr.reused = oc.reused;
+        } catch (const std::exception& e) {
+          std::cerr << "runout study: " << dir.string() << ": " << e.what() << "\n";
+          tr.ok = false;
+          tr.error = e.what();
         }
-        tr = study::read_transect_result(dir);
-        tr.reused = reuse;
-      } catch (const std::exception& e) {
-        std::cerr << "runout study: " << head << " failed: " << e.what() << "\n";
-        tr.ok = false;
-        tr.error = e.what();
-        failures = true;
       }
-      v.transects.push_back(std::move(tr));
+      failures = failures || !tr.ok;
+      p.variant.transects.push_back(std::move(tr));
     }
-  }
   for (auto& p : plan) st.variants.push_back(std::move(p.variant));
   const study::Variant& ref = st.variants[st.reference];
   if (!ref.ok())

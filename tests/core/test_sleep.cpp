@@ -38,6 +38,16 @@ std::size_t index_of(const Simulation& sim, std::uint32_t id) {
   return p.size();
 }
 
+// Frees the fixed disk `id` (finite mass and inertia) and launches it at (vx, vy) [m/s].
+void release(Simulation& sim, std::uint32_t id, double vx_m_s, double vy_m_s) {
+  Particles& q = sim.particles_mutable();
+  const std::size_t k = index_of(sim, id);
+  q.inv_mass[k] = 1.0 / q.mass[k];
+  q.inv_inertia[k] = 1.0 / disk_inertia(q.mass[k], q.radius[k]);
+  q.vx[k] = vx_m_s;
+  q.vy[k] = vy_m_s;
+}
+
 // A pile of nx x ny disks (r = 0.4-0.5 m, staggered rows) in a box of width `width` with its
 // floor at y = 0 and its left wall at x = x0, plus optional extra disks; settled with local
 // damping 0.7 for 20,000 steps, then 5,000 without: at rest.
@@ -162,16 +172,8 @@ TEST(Sleep, ProjectileWakesASleepingPileAndMatchesTheRunWithout) {
   sim.run(half_second);
   ref.run(half_second);
   ASSERT_EQ(sim.sleeping_count(), p.size() - 1);
-  auto release = [&](Simulation& s) {
-    Particles& q = s.particles_mutable();
-    const std::size_t k = index_of(s, proj);
-    q.inv_mass[k] = 1.0 / q.mass[k];
-    q.inv_inertia[k] = 1.0 / disk_inertia(q.mass[k], q.radius[k]);
-    q.vx[k] = 2.0;
-    q.vy[k] = -8.0;
-  };
-  release(sim);
-  release(ref);
+  release(sim, proj, 2.0, -8.0);
+  release(ref, proj, 2.0, -8.0);
   // The spread of the outcome: the reference with every pile disk moved by 1 um.
   Simulation nudged = ref;
   for (std::size_t i = 0; i < nudged.particles().size(); ++i)
@@ -315,15 +317,8 @@ TEST(Sleep, SleepingDisksKeepTheForcesAFreshEvaluationGives) {
   sim.set_sleep(sleep_on());
   sim.run(static_cast<std::uint64_t>(0.5 / sim.dt()));
   ASSERT_EQ(sim.sleeping_count(), p.size() - 1);
-  {
-    Particles& q = sim.particles_mutable();
-    const std::size_t k = index_of(sim, proj);
-    q.inv_mass[k] = 1.0 / q.mass[k];
-    q.inv_inertia[k] = 1.0 / disk_inertia(q.mass[k], q.radius[k]);
-    q.vx[k] = 1.0;
-    q.vy[k] = -8.0;
-    sim.wake_all();  // as set_sleep's documentation asks after a change by hand
-  }
+  release(sim, proj, 1.0, -8.0);
+  sim.wake_all();  // as set_sleep's documentation asks after a change by hand
   sim.run(static_cast<std::uint64_t>(0.3 / sim.dt()));  // they sleep again, then it strikes
   double worst = 0.0;
   std::size_t checked = 0, breaks_while_asleep = 0;
