@@ -120,6 +120,7 @@ int run_bench(const BenchOptions& o) {
       {"dt", sim.dt()},
       {"skin", s.skin},
       {"neighbor_rebuilds", sim.stats().rebuilds},
+      {"pair_chunk_blocks", sim.stats().pair_chunk_blocks},
       {"pairs_listed", sim.pairs().size()},
       {"contacts_end", sim.contact_count()},
   };

@@ -13,11 +13,10 @@ struct PairList {
   std::vector<std::uint32_t> j;          ///< P: the partner, j > i
   std::vector<double> hist_t;            ///< P: tangential history (Linear: shear force [N]; Hooke: shear displacement [m])
   std::vector<double> hist_r;            ///< P: rolling moment on i [N m]; empty without rolling resistance
-  std::vector<double> out_fx, out_fy;    ///< P: force on i from this pair at the last evaluation [N]
+  // With sleeping on (empty otherwise): the pair's force and moments at its last evaluation.
+  std::vector<double> out_fx, out_fy;    ///< P: force on i from this pair [N]
   std::vector<double> out_mi;            ///< P: moment on i from this pair [N m]
   std::vector<double> out_mj;            ///< P: moment on j from this pair [N m]
-  std::vector<std::uint32_t> col_start;  ///< N+1: pairs in which particle k is j ...
-  std::vector<std::uint32_t> col_pair;   ///< ... are col_pair[col_start[k] .. col_start[k+1])
   [[nodiscard]] std::size_t size() const { return j.size(); }
 };
 

@@ -48,6 +48,18 @@ Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std
   return g;
 }
 
+// Resizes v to n, reusing its capacity. When that is short, it reallocates with 2 %
+// headroom (the pair count drifts a little between builds), not with the doubling that
+// resize() applies, which would leave up to twice the memory in the spare list.
+template <class T>
+void resize_reusing(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 50);
+  }
+  v.resize(n);
+}
+
 }  // namespace
 
 void Simulation::build_wall_grid() {
@@ -176,15 +188,12 @@ void Simulation::rebuild() {
     build_bond_index();
   }
 
-  // 3. The previous list keeps only what carries history over (rows, partners, history);
-  //    its force buffers go first, so that the two lists never coexist whole (peak memory).
+  // 3. The previous list (pairs_) carries the history over; the new one is built in the
+  //    spare list, whose arrays keep their capacity from build to build (no allocation, no
+  //    page faults: the two lists coexist during a build in any case). Force buffers
+  //    (sleeping on) are allocated by the next pair pass (ensure_pair_outputs()).
   const bool had_lists = pairs_.row_start.size() == n + 1;
-  PairList old;
-  old.row_start.swap(pairs_.row_start);
-  old.j.swap(pairs_.j);
-  old.hist_t.swap(pairs_.hist_t);
-  old.hist_r.swap(pairs_.hist_r);
-  pairs_ = PairList{};
+  const PairList& old = pairs_;
   // History of the pair (a, b) in current indices, or zeros: rows of the previous list hold
   // partners in ascending order, keyed by previous indices.
   auto old_history = [&](std::uint32_t a, std::uint32_t b, double& ht, double& hr) {
@@ -200,27 +209,31 @@ void Simulation::rebuild() {
     }
   };
 
-  // 4. New half list, in two passes over contiguous row ranges: count, then fill straight
-  //    into the final arrays (no per-thread copies, for peak memory). Rows are sorted by j,
-  //    so the list does not depend on the thread count.
-  PairList next;
-  next.row_start.assign(n + 1, 0);
+  // 4. New half list: each thread scans a contiguous range of rows once into its own
+  //    buffer, then copies it into place. Rows are sorted by j, so the list does not depend
+  //    on the thread count.
+  PairList& next = spare_;
   const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
   // build is then still beyond the range until the next build (half-skin criterion).
   const double skin = skin_;
   const double range = range_;
   // When the particles are stored in cell order, j > i means a cell with an index no smaller
-  // than i's: only half of the 3x3 stencil needs scanning.
+  // than i's: only half of the 3x3 stencil needs scanning, and visiting the cells in index
+  // order gives the partners in ascending order (no sort).
   const bool half_stencil = reorder;
-  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& row) {
-    row.clear();
+  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+    const std::size_t first = out.size();
     const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
     const std::int64_t own = cell_of[i];
     const std::int64_t cxi = g.col(own), cyi = g.row(own);
-    for (std::int64_t cy = std::max<std::int64_t>(cyi - 1, 0); cy <= std::min(cyi + 1, g.ny - 1); ++cy)
-      for (std::int64_t cx = std::max<std::int64_t>(cxi - 1, 0); cx <= std::min(cxi + 1, g.nx - 1); ++cx) {
-        const std::int64_t c64 = g.index(cx, cy);
+    const std::int64_t cx0 = std::max<std::int64_t>(cxi - 1, 0), cx1 = std::min(cxi + 1, g.nx - 1);
+    const std::int64_t cy0 = std::max<std::int64_t>(cyi - 1, 0), cy1 = std::min(cyi + 1, g.ny - 1);
+    // Outer loop over the slower-varying cell coordinate: cells in ascending index order.
+    const bool cm = g.column_major();
+    for (std::int64_t u = cm ? cx0 : cy0; u <= (cm ? cx1 : cy1); ++u)
+      for (std::int64_t v = cm ? cy0 : cx0; v <= (cm ? cy1 : cx1); ++v) {
+        const std::int64_t c64 = cm ? g.index(u, v) : g.index(v, u);
         if (half_stencil && c64 < own) continue;
         const std::size_t c = static_cast<std::size_t>(c64);
         for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
@@ -228,67 +241,89 @@ void Simulation::rebuild() {
           if (j <= i) continue;
           const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
           const double cut = ri + p_.radius[j] + skin + range;
-          if (dx * dx + dy * dy < cut * cut) row.push_back(j);
+          if (dx * dx + dy * dy < cut * cut) out.push_back(j);
         }
       }
-    std::sort(row.begin(), row.end());
+    if (!half_stencil) std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   };
+  scan_.resize(static_cast<std::size_t>(nthreads));
+  next.row_start.assign(n + 1, 0);
 #pragma omp parallel num_threads(nthreads)
   {
-    std::vector<std::uint32_t> row;
-#pragma omp for schedule(static)
-    for (std::int64_t i = 0; i < ni; ++i) {
-      scan_row(static_cast<std::size_t>(i), row);
-      next.row_start[i + 1] = static_cast<std::uint32_t>(row.size());
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
+    std::vector<std::uint32_t>& buf = scan_[t];
+    buf.clear();
+    // Room for this range's share of the previous list's pairs, with 5 % to spare (growth
+    // by doubling, should it be short, would hold up to twice the memory).
+    if (had_lists) {
+      const std::size_t want = old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
+      if (buf.capacity() < want + want / 50) {
+        std::vector<std::uint32_t>().swap(buf);
+        buf.reserve(want + want / 20);
+      }
     }
-  }
-  std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
-  const std::size_t np = next.row_start[n];
-  next.i.resize(np);
-  next.j.resize(np);
-  next.hist_t.assign(np, 0.0);
-  if (rolling_) next.hist_r.assign(np, 0.0);
-#pragma omp parallel num_threads(nthreads)
-  {
-    std::vector<std::uint32_t> row;
-#pragma omp for schedule(static)
-    for (std::int64_t ii = 0; ii < ni; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      scan_row(i, row);
-      std::uint32_t q = next.row_start[i];
-      for (const std::uint32_t j : row) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::size_t before = buf.size();
+      scan_row(i, buf);
+      next.row_start[i + 1] = static_cast<std::uint32_t>(buf.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
+      const std::size_t np = next.row_start[n];
+      resize_reusing(next.i, np);
+      resize_reusing(next.j, np);
+      resize_reusing(next.hist_t, np);
+      resize_reusing(next.hist_r, rolling_ ? np : 0);
+    }
+    std::uint32_t q = next.row_start[i0];
+    std::size_t k = 0;
+    for (std::size_t i = i0; i < i1; ++i)
+      for (const std::uint32_t end = next.row_start[i + 1]; q < end; ++q, ++k) {
+        const std::uint32_t j = buf[k];
         next.i[q] = static_cast<std::uint32_t>(i);
         next.j[q] = j;
-        if (had_lists) {
-          double ht = 0.0, hr = 0.0;
-          old_history(static_cast<std::uint32_t>(i), j, ht, hr);
-          next.hist_t[q] = ht;
-          if (rolling_) next.hist_r[q] = hr;
-        }
-        ++q;
+        double ht = 0.0, hr = 0.0;
+        if (had_lists) old_history(static_cast<std::uint32_t>(i), j, ht, hr);
+        next.hist_t[q] = ht;
+        if (rolling_) next.hist_r[q] = hr;
       }
-    }
   }
-  // The previous history is consumed, and so are the cell lists: free them before the
-  // force buffers are allocated.
-  old = PairList{};
-  std::vector<std::uint32_t>().swap(cell_of);
-  std::vector<std::uint32_t>().swap(cell_start);
-  std::vector<std::uint32_t>().swap(sorted);
-  next.out_fx.assign(np, 0.0);
-  next.out_fy.assign(np, 0.0);
-  next.out_mi.assign(np, 0.0);
-  next.out_mj.assign(np, 0.0);
-  // Column index: the pairs in which each particle is j, in pair order.
-  next.col_start.assign(n + 1, 0);
-  for (std::size_t q = 0; q < np; ++q) ++next.col_start[next.j[q] + 1];
-  std::partial_sum(next.col_start.begin(), next.col_start.end(), next.col_start.begin());
-  next.col_pair.resize(np);
+  const std::size_t np = next.row_start[n];
+  for (auto* v : {&next.out_fx, &next.out_fy, &next.out_mi, &next.out_mj}) v->clear();
+  // Chunks of pairs (pair_pass()) run in parallel, by parity, when no particle is in two
+  // chunks of the same parity. The particles of a chunk are in [i of its first pair, the
+  // largest j of its pairs] (rows are in i order, j > i). The chunk is the fewest blocks
+  // (1, 2, 4 .. kMaxChunkBlocks) for which that holds, for balance between the threads; it
+  // depends on the list alone, not on the thread count.
   {
-    std::vector<std::uint32_t> fill(next.col_start.begin(), next.col_start.end() - 1);
-    for (std::size_t q = 0; q < np; ++q) next.col_pair[fill[next.j[q]]++] = static_cast<std::uint32_t>(q);
+    const std::size_t nblk = (np + kBlock - 1) / kBlock;
+    std::vector<std::uint32_t> blk_jmax(nblk, 0);
+    const std::int64_t nbi = static_cast<std::int64_t>(nblk);
+#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
+    for (std::int64_t b = 0; b < nbi; ++b) {
+      std::uint32_t m = 0;
+      const std::size_t q1 = std::min(np, static_cast<std::size_t>(b + 1) * kBlock);
+      for (std::size_t q = static_cast<std::size_t>(b) * kBlock; q < q1; ++q) m = std::max(m, next.j[q]);
+      blk_jmax[b] = m;
+    }
+    chunk_blocks_ = 0;  // none found: one thread
+    for (std::int64_t cb = 1; cb <= kMaxChunkBlocks && chunk_blocks_ == 0; cb *= 2) {
+      const std::size_t nchunk = (nblk + cb - 1) / cb;
+      bool ok = true;
+      for (std::size_t c = 0; ok && c + 2 < nchunk; ++c) {
+        std::uint32_t m = 0;
+        for (std::size_t b = c * cb; b < (c + 1) * cb; ++b) m = std::max(m, blk_jmax[b]);
+        ok = m < next.i[(c + 2) * cb * kBlock];
+      }
+      if (ok) chunk_blocks_ = cb;
+    }
+    stats_.pair_chunk_blocks = chunk_blocks_;
   }
-  pairs_ = std::move(next);
+  std::swap(pairs_, spare_);
 
   // 5. Wall candidates, with history carried over by feature; rows filled per thread in
   //    contiguous ranges and joined in order, as for the pairs.
@@ -365,6 +400,14 @@ void Simulation::rebuild() {
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
   for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_, &blk_ext_})
     v->resize(std::max(v->size(), nb), 0.0);
+}
+
+void Simulation::ensure_pair_outputs() {
+  // Per-pair force buffers, kept between steps with sleeping on (pair_pass()).
+  const std::size_t np = pairs_.size();
+  if (pairs_.out_fx.size() == np) return;
+  for (auto* v : {&pairs_.out_fx, &pairs_.out_fy, &pairs_.out_mi, &pairs_.out_mj}) v->assign(np, 0.0);
+  skip_valid_ = false;  // zeroed buffers: compute every block
 }
 
 }  // namespace runout::core

@@ -310,8 +310,7 @@ void Simulation::evaluate_forces() {
   // Forces at the initial state: no history increment and no dissipation (dt = 0).
   const double dt = dt_;
   dt_ = 0.0;
-  pair_pass<L, Rolling, E>();
-  if (attract_) attraction_pass();
+  pair_pass<L, Rolling, E>();  // with the attraction
   if (pore_) pore_pass();
   if (!bonds_.i.empty()) bond_pass();
   particle_pass<L, Rolling, E, false>();
@@ -324,8 +323,7 @@ void Simulation::step_impl() {
   if (!forces_ready_) evaluate_forces<L, Rolling, E>();
   drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
   if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) rebuild();
-  pair_pass<L, Rolling, E>();                // F(t+dt)
-  if (attract_) attraction_pass();           // adds to the pair forces
+  pair_pass<L, Rolling, E>();                // F(t+dt), with the attraction
   if (pore_) pore_pass();
   if (!bonds_.i.empty()) bond_pass();
   particle_pass<L, Rolling, E, true>();      // eq. 3: second half kick
@@ -381,11 +379,21 @@ void Simulation::drift() {
 
 template <ContactLaw L, bool Rolling, bool E>
 void Simulation::pair_pass() {
-  // One flat loop over the listed pairs. Each pair writes its own force and moments (no
-  // write conflicts; particle_pass() sums them in a fixed order), and the body is free of
-  // branches, so the compiler vectorises it (SIMD over pairs, gathers for the particles).
+  // One flat loop over the listed pairs, in blocks of kBlock. The body is free of branches,
+  // so the compiler vectorises it (SIMD over pairs, gathers for the particles); it writes
+  // each pair's force and moments into a buffer (on the stack, or the list's out_* arrays
+  // with sleeping on, kept between steps), to which the attraction is added. A plain loop
+  // then adds the buffer to both particles (p_.fx, fy, moment) in pair order. Blocks run
+  // in chunks of chunk_blocks_: the even chunks in parallel, then the odd ones. rebuild()
+  // picks a chunk size for which no particle is in two chunks of the same parity (the list
+  // is in cell order, so a chunk spans a narrow band of particles), else all chunks run on
+  // one thread in the same order. Each particle thus gets its pair forces summed in one order whatever the
+  // thread count, and whether sleeping is on or off.
   const std::size_t np = pairs_.size();
+  const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
+  const bool store = s_.sleep.enabled;
+  if (store) ensure_pair_outputs();
   const double dt = dt_;
   const double* x_ = p_.x.data();
   const double* y_ = p_.y.data();
@@ -399,27 +407,27 @@ void Simulation::pair_pass() {
   const std::uint32_t* jj_ = pairs_.j.data();
   double* ht_ = pairs_.hist_t.data();
   double* hr_ = Rolling ? pairs_.hist_r.data() : nullptr;
-  double* ofx_ = pairs_.out_fx.data();
-  double* ofy_ = pairs_.out_fy.data();
-  double* omi_ = pairs_.out_mi.data();
-  double* omj_ = pairs_.out_mj.data();
   const PairParams* table = mat_.pairs().data();
   const std::size_t nm = mat_.size();
   const PairParams pp0 = table[0];
 
-  auto block = [=](std::size_t q0, std::size_t q1, auto params, double& e_dash_out,
-                   double& e_fric_out, double& e_roll_out) {
+  // Contact forces of pairs [q0, q1) into o*[q - q0].
+  auto block = [=](std::size_t q0, std::size_t q1, auto params, double* ofx_, double* ofy_,
+                   double* omi_, double* omj_, double& e_dash_out, double& e_fric_out,
+                   double& e_roll_out) {
     // Local restrict copies: the vectoriser does not see through the closure.
     const double* __restrict x = x_, * __restrict y = y_, * __restrict vx = vx_,
                              * __restrict vy = vy_, * __restrict w = om_, * __restrict rad = rad_,
                              * __restrict im = im_;
     const std::uint16_t* __restrict mat = mat_p;
-    const std::uint32_t* __restrict ii = ii_, * __restrict jj = jj_;
-    double* __restrict ht = ht_, * __restrict hr = hr_, * __restrict ofx = ofx_,
-                       * __restrict ofy = ofy_, * __restrict omi = omi_, * __restrict omj = omj_;
+    const std::uint32_t* __restrict ii = ii_ + q0, * __restrict jj = jj_ + q0;
+    double* __restrict ht = ht_ + q0, * __restrict hr = Rolling ? hr_ + q0 : nullptr,
+                       * __restrict ofx = ofx_, * __restrict ofy = ofy_, * __restrict omi = omi_,
+                       * __restrict omj = omj_;
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
+    const std::size_t m = q1 - q0;
 #pragma omp simd reduction(+ : e_dash, e_fric, e_roll)
-    for (std::size_t q = q0; q < q1; ++q) {
+    for (std::size_t q = 0; q < m; ++q) {
       const std::uint32_t i = ii[q], j = jj[q];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const double ri = rad[i], rj = rad[j];
@@ -474,29 +482,231 @@ void Simulation::pair_pass() {
     e_roll_out += e_roll;
   };
 
-  // Blocks whose pairs all join two still disks keep their forces and history: recomputing
-  // them would give the same values (no relative motion, no increment, no dissipation).
-  const std::uint8_t* skip = skip_valid_ ? pair_skip_.data() : nullptr;
-  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
-    if (skip != nullptr && skip[b]) return;
+  // Short-range attraction (contact_attraction.hpp) of pairs [q0, q1), added to o*[q - q0]:
+  // central, so no moments. The list covers every pair within the range (rebuild() extends
+  // the cut-off by range_).
+  auto attract = [=](std::size_t q0, std::size_t q1, auto params, double* ofx_, double* ofy_) {
+    const double* __restrict x = x_, * __restrict y = y_, * __restrict rad = rad_,
+                             * __restrict im = im_;
+    const std::uint16_t* __restrict mat = mat_p;
+    const std::uint32_t* __restrict ii = ii_ + q0, * __restrict jj = jj_ + q0;
+    double* __restrict ofx = ofx_, * __restrict ofy = ofy_;
+    const std::size_t m = q1 - q0;
+#pragma omp simd
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::uint32_t i = ii[q], j = jj[q];
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      const double d2 = dx * dx + dy * dy;
+      const bool ok = d2 > 0.0 && im[i] + im[j] > 0.0;  // coincident or both fixed: nothing
+      const double inv = 1.0 / std::sqrt(ok ? d2 : 1.0);
+      double f0, inv_d0;
+      params(mat[i], mat[j], f0, inv_d0);
+      const double gap = d2 * inv - rad[i] - rad[j];  // d - R_i - R_j
+      const double f = ok ? attraction::force(f0, inv_d0, gap) * inv : 0.0;
+      // Pulls i towards j (+n) and j towards i.
+      ofx[q] += f * dx;
+      ofy[q] += f * dy;
+    }
+  };
+
+  const bool attract_on = attract_;
+  // Pairs [q0, q1) into o*: contact, then attraction; energies into block b's sums.
+  auto compute = [&, attract_on](std::int64_t b, std::size_t q0, std::size_t q1, double* ofx,
+                                 double* ofy, double* omi, double* omj) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
-    const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
-    const std::size_t q1 = std::min(np, q0 + kBlock);
-    if (nm == 1)
+    if (nm == 1) {
       block(q0, q1, [&pp0](std::uint16_t, std::uint16_t) -> const PairParams& { return pp0; },
-            e_dash, e_fric, e_roll);
-    else
+            ofx, ofy, omi, omj, e_dash, e_fric, e_roll);
+      if (attract_on) {
+        const double f0c = pp0.arr_f0, inv_d0c = pp0.arr_inv_d0;
+        attract(q0, q1, [=](std::uint16_t, std::uint16_t, double& f0, double& inv_d0) {
+          f0 = f0c;
+          inv_d0 = inv_d0c;
+        }, ofx, ofy);
+      }
+    } else {
       block(q0, q1,
             [table, nm](std::uint16_t a, std::uint16_t c) -> const PairParams& {
               return table[a * nm + c];
             },
-            e_dash, e_fric, e_roll);
+            ofx, ofy, omi, omj, e_dash, e_fric, e_roll);
+      if (attract_on)
+        attract(q0, q1, [=](std::uint16_t a, std::uint16_t c, double& f0, double& inv_d0) {
+          const PairParams& pp = table[a * nm + c];
+          f0 = pp.arr_f0;
+          inv_d0 = pp.arr_inv_d0;
+        }, ofx, ofy);
+    }
     if constexpr (E) {
       blk_dashpot_[b] += e_dash;
       blk_friction_[b] += e_fric;
       blk_rolling_[b] += e_roll;
     }
+  };
+
+  // Sleeping: blocks whose pairs all join two still disks keep their stored forces and
+  // history (recomputing them would give the same values: no relative motion, no increment,
+  // no dissipation), and quiet disks keep their force (particle_pass()).
+  const std::uint8_t* skip = store && skip_valid_ ? pair_skip_.data() : nullptr;
+  const std::uint8_t* __restrict quiet = store && skip_valid_ ? quiet_.data() : nullptr;
+  double* __restrict pfx = p_.fx.data();
+  double* __restrict pfy = p_.fy.data();
+  double* __restrict pmz = p_.moment.data();
+  for_each_index(static_cast<std::int64_t>(block_count(n)),
+                 static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
+    const std::size_t i1 = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i1; ++i)
+      if (quiet == nullptr || !quiet[i]) pfx[i] = pfy[i] = pmz[i] = 0.0;
   });
+  const std::int64_t cb = std::max<std::int64_t>(chunk_blocks_, 1);
+  const std::int64_t nchunk = (nb + cb - 1) / cb;
+  auto chunk = [&](std::int64_t c) {
+    alignas(64) double bfx[kBlock], bfy[kBlock], bmi[kBlock], bmj[kBlock];
+    const std::int64_t b1 = std::min(nb, (c + 1) * cb);
+    for (std::int64_t b = c * cb; b < b1; ++b) {
+      const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
+      const std::size_t q1 = std::min(np, q0 + kBlock);
+      double* ofx = store ? pairs_.out_fx.data() + q0 : bfx;
+      double* ofy = store ? pairs_.out_fy.data() + q0 : bfy;
+      double* omi = store ? pairs_.out_mi.data() + q0 : bmi;
+      double* omj = store ? pairs_.out_mj.data() + q0 : bmj;
+      if (skip == nullptr || !skip[b]) compute(b, q0, q1, ofx, ofy, omi, omj);
+      const std::uint32_t* __restrict ii = ii_ + q0;
+      const std::uint32_t* __restrict jj = jj_ + q0;
+      const std::size_t m = q1 - q0;
+      if (quiet == nullptr) {
+        for (std::size_t q = 0; q < m; ++q) {
+          const std::uint32_t i = ii[q], j = jj[q];
+          pfx[i] += ofx[q];
+          pfy[i] += ofy[q];
+          pmz[i] += omi[q];
+          pfx[j] -= ofx[q];
+          pfy[j] -= ofy[q];
+          pmz[j] += omj[q];
+        }
+      } else {
+        for (std::size_t q = 0; q < m; ++q) {
+          const std::uint32_t i = ii[q], j = jj[q];
+          if (!quiet[i]) {
+            pfx[i] += ofx[q];
+            pfy[i] += ofy[q];
+            pmz[i] += omi[q];
+          }
+          if (!quiet[j]) {
+            pfx[j] -= ofx[q];
+            pfy[j] -= ofy[q];
+            pmz[j] += omj[q];
+          }
+        }
+      }
+    }
+  };
+  // Even chunks, then odd chunks (k-th chunk of a parity: 2k + parity).
+  const bool parallel = chunk_blocks_ > 0 && static_cast<std::int64_t>(np) >= s_.parallel_min;
+  for (std::int64_t parity = 0; parity < 2; ++parity)
+    for_each_index((nchunk - parity + 1) / 2, parallel,
+                   [&](std::int64_t k) { chunk(2 * k + parity); });
+}
+
+// Contacts of disk i with its wall candidates (the segment interiors and end points of
+// walls.hpp); adds the forces on it to t, the reactions to wfx/wfy per polyline. Out of the
+// particle loop: few disks touch walls.
+template <ContactLaw L, bool Rolling, bool E>
+void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double* wfy) {
+  const std::uint32_t w0 = wc_.start[i], w1 = wc_.start[i + 1];
+  const std::size_t nm = mat_.size();
+  const bool cache = s_.sleep.enabled;
+  const double dt = dt_;
+  const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
+  // Contact test of candidate q; also gives the closest point.
+  auto touches = [&](std::uint32_t q, double& cx, double& cy) {
+    return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
+           (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
+  };
+  // A contact moving to the adjacent feature of the same polyline (segment to
+  // vertex to segment) keeps its history: no force jump when rolling over a kink.
+  constexpr std::uint32_t kMaxLocal = 64;
+  std::array<bool, kMaxLocal> now{};
+  const std::uint32_t nw = w1 - w0;
+  if (nw <= kMaxLocal) {
+    for (std::uint32_t a = 0; a < nw; ++a) {
+      double cx, cy;
+      now[a] = touches(w0 + a, cx, cy);
+    }
+    for (std::uint32_t a = 0; a < nw; ++a) {
+      const std::uint32_t q = w0 + a;
+      if (!now[a] || wc_.touching[q]) continue;
+      for (std::uint32_t o = 0; o < nw; ++o) {
+        const std::uint32_t qo = w0 + o;
+        if (now[o] || !wc_.touching[qo]) continue;
+        const std::int32_t fa = wc_.feature[q], fo = wc_.feature[qo];
+        if (std::abs(fa - fo) == 1 && w_.polyline[fa >> 1] == w_.polyline[fo >> 1]) {
+          wc_.hist_t[q] = wc_.hist_t[qo];
+          if constexpr (Rolling) wc_.hist_r[q] = wc_.hist_r[qo];
+          break;
+        }
+      }
+    }
+  }
+  for (std::uint32_t a = 0; a < nw; ++a) {
+    const std::uint32_t q = w0 + a;
+    double cx, cy;
+    const bool in_touch = touches(q, cx, cy);
+    wc_.touching[q] = in_touch;
+    if (!in_touch) {
+      wc_.hist_t[q] = 0.0;
+      if constexpr (Rolling) wc_.hist_r[q] = 0.0;
+      continue;
+    }
+    const double dx = cx - xi, dy = cy - yi;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    if (d <= 0.0) continue;  // centre on the wall line: no direction defined
+    const double nx = dx / d, ny = dy / d;
+    const int poly = w_.polyline[wc_.feature[q] >> 1];
+    const double uwx = w_.velocity_x[poly], uwy = w_.velocity_y[poly];
+    ContactKinematics k;
+    k.overlap = ri - d;
+    const double ai = lever_arm<L>(ri, k.overlap);
+    const double dvx = uwx - p_.vx[i], dvy = uwy - p_.vy[i];
+    k.vn = dvx * nx + dvy * ny;
+    k.vt = -dvx * ny + dvy * nx - p_.omega[i] * ai;
+    k.wrel = p_.omega[i];
+    k.meff = p_.inv_mass[i] > 0.0 ? 1.0 / p_.inv_mass[i] : 0.0;
+    k.r_min = ri;
+    k.r_sum = ri;
+    k.r_roll = ri;
+    const PairParams& pp = mat_.pairs()[p_.material[i] * nm + w_.material[poly]];
+    ContactForce c = law_force<L, E>(pp, k, wc_.hist_t[q], dt);
+    if constexpr (Rolling) {
+      if (pp.rr_fric > 0.0) {
+        const double kr = law_kr<L>(pp, k);
+        t.e_roll += rolling::update<E>(kr, pp.rr_fric, k.r_roll, rolling_fn<L>(pp, k, c),
+                                       k.wrel, dt, wc_.hist_r[q]);
+        c.m_roll = wc_.hist_r[q];
+      }
+    }
+    const double fxi = -c.fn * nx - c.fs * ny;
+    const double fyi = -c.fn * ny + c.fs * nx;
+    t.fx += fxi;
+    t.fy += fyi;
+    t.mz += ai * c.fs + c.m_roll;
+    wfx[poly] -= fxi;
+    wfy[poly] -= fyi;
+    if (cache) {
+      if (t.my_poly == -1 || t.my_poly == poly) {
+        t.my_poly = poly;
+        t.my_wfx -= fxi;
+        t.my_wfy -= fyi;
+      } else {
+        t.my_poly = -2;
+      }
+    }
+    if constexpr (E) {
+      t.e_dash += c.e_dashpot;
+      t.e_fric += c.e_friction;
+      t.e_wall += (fxi * uwx + fyi * uwy) * dt;
+    }
+  }
 }
 
 template <ContactLaw L, bool Rolling, bool E, bool Integrate>
@@ -511,32 +721,19 @@ void Simulation::particle_pass() {
   const double* __restrict fxp = pore_fx_.data();
   const double* __restrict fyp = pore_fy_.data();
   const int npoly = w_.polyline_count();
-  const PairParams* __restrict table = mat_.pairs().data();
-  const std::size_t nm = mat_.size();
   // Raw pointers: the loop stores to the particle arrays, and through member vectors the
   // compiler would have to reload every data pointer after each store.
-  double* __restrict px = p_.x.data();
-  double* __restrict py = p_.y.data();
   double* __restrict pvx = p_.vx.data();
   double* __restrict pvy = p_.vy.data();
   double* __restrict pw = p_.omega.data();
   double* __restrict pfx = p_.fx.data();
   double* __restrict pfy = p_.fy.data();
   double* __restrict pmz = p_.moment.data();
-  const double* __restrict prad = p_.radius.data();
   const double* __restrict pmass = p_.mass.data();
   const double* __restrict pim = p_.inv_mass.data();
   const double* __restrict pii = p_.inv_inertia.data();
-  const std::uint16_t* __restrict pmat = p_.material.data();
   const double* __restrict fxe = p_.fx_ext.data();
   const double* __restrict fye = p_.fy_ext.data();
-  const std::uint32_t* __restrict row_start = pairs_.row_start.data();
-  const std::uint32_t* __restrict col_start = pairs_.col_start.data();
-  const std::uint32_t* __restrict col_pair = pairs_.col_pair.data();
-  const double* __restrict ofx = pairs_.out_fx.data();
-  const double* __restrict ofy = pairs_.out_fy.data();
-  const double* __restrict omi = pairs_.out_mi.data();
-  const double* __restrict omj = pairs_.out_mj.data();
   const std::uint32_t* __restrict wstart = wc_.start.data();
   const bool has_bonds = !bonds_.start.empty();
   // Sleeping: a quiet disk (asleep, with still partners only, see sleep_flags()) keeps its
@@ -567,21 +764,9 @@ void Simulation::particle_pass() {
         }
         continue;
       }
-      double fx = 0.0, fy = 0.0, mz = 0.0;
+      double fx = pfx[i], fy = pfy[i], mz = pmz[i];  // the pair forces (pair_pass())
       double my_wfx = 0.0, my_wfy = 0.0;  // wall reaction of this disk (cache)
       std::int32_t my_poly = -1;          // its polyline; -2 = more than one
-      for (std::uint32_t q = row_start[i]; q < row_start[i + 1]; ++q) {
-        fx += ofx[q];
-        fy += ofy[q];
-        mz += omi[q];
-      }
-      // Reactions of the pairs in which i is the partner j.
-      for (std::uint32_t c = col_start[i]; c < col_start[i + 1]; ++c) {
-        const std::uint32_t q = col_pair[c];
-        fx -= ofx[q];
-        fy -= ofy[q];
-        mz += omj[q];
-      }
       // Parallel bonds.
       if (has_bonds)
         for (std::uint32_t c = bonds_.start[i]; c < bonds_.start[i + 1]; ++c) {
@@ -597,97 +782,20 @@ void Simulation::particle_pass() {
           }
         }
       // Walls.
-      const std::uint32_t w0 = wstart[i], w1 = wstart[i + 1];
-      if (w0 != w1) {
-        const double xi = px[i], yi = py[i], ri = prad[i];
-        // Contact test of candidate q; also gives the closest point.
-        auto touches = [&](std::uint32_t q, double& cx, double& cy) {
-          return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
-                 (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
-        };
-        // A contact moving to the adjacent feature of the same polyline (segment to
-        // vertex to segment) keeps its history: no force jump when rolling over a kink.
-        constexpr std::uint32_t kMaxLocal = 64;
-        std::array<bool, kMaxLocal> now{};
-        const std::uint32_t nw = w1 - w0;
-        if (nw <= kMaxLocal) {
-          for (std::uint32_t a = 0; a < nw; ++a) {
-            double cx, cy;
-            now[a] = touches(w0 + a, cx, cy);
-          }
-          for (std::uint32_t a = 0; a < nw; ++a) {
-            const std::uint32_t q = w0 + a;
-            if (!now[a] || wc_.touching[q]) continue;
-            for (std::uint32_t o = 0; o < nw; ++o) {
-              const std::uint32_t qo = w0 + o;
-              if (now[o] || !wc_.touching[qo]) continue;
-              const std::int32_t fa = wc_.feature[q], fo = wc_.feature[qo];
-              if (std::abs(fa - fo) == 1 && w_.polyline[fa >> 1] == w_.polyline[fo >> 1]) {
-                wc_.hist_t[q] = wc_.hist_t[qo];
-                if constexpr (Rolling) wc_.hist_r[q] = wc_.hist_r[qo];
-                break;
-              }
-            }
-          }
-        }
-        for (std::uint32_t a = 0; a < nw; ++a) {
-          const std::uint32_t q = w0 + a;
-          double cx, cy;
-          const bool in_touch = touches(q, cx, cy);
-          wc_.touching[q] = in_touch;
-          if (!in_touch) {
-            wc_.hist_t[q] = 0.0;
-            if constexpr (Rolling) wc_.hist_r[q] = 0.0;
-            continue;
-          }
-          const double dx = cx - xi, dy = cy - yi;
-          const double d = std::sqrt(dx * dx + dy * dy);
-          if (d <= 0.0) continue;  // centre on the wall line: no direction defined
-          const double nx = dx / d, ny = dy / d;
-          const int poly = w_.polyline[wc_.feature[q] >> 1];
-          const double uwx = w_.velocity_x[poly], uwy = w_.velocity_y[poly];
-          ContactKinematics k;
-          k.overlap = ri - d;
-          const double ai = lever_arm<L>(ri, k.overlap);
-          const double dvx = uwx - pvx[i], dvy = uwy - pvy[i];
-          k.vn = dvx * nx + dvy * ny;
-          k.vt = -dvx * ny + dvy * nx - pw[i] * ai;
-          k.wrel = pw[i];
-          k.meff = pim[i] > 0.0 ? 1.0 / pim[i] : 0.0;
-          k.r_min = ri;
-          k.r_sum = ri;
-          k.r_roll = ri;
-          const PairParams& pp = table[pmat[i] * nm + w_.material[poly]];
-          ContactForce c = law_force<L, E>(pp, k, wc_.hist_t[q], dt);
-          if constexpr (Rolling) {
-            if (pp.rr_fric > 0.0) {
-              const double kr = law_kr<L>(pp, k);
-              e_roll += rolling::update<E>(kr, pp.rr_fric, k.r_roll, rolling_fn<L>(pp, k, c),
-                                           k.wrel, dt, wc_.hist_r[q]);
-              c.m_roll = wc_.hist_r[q];
-            }
-          }
-          const double fxi = -c.fn * nx - c.fs * ny;
-          const double fyi = -c.fn * ny + c.fs * nx;
-          fx += fxi;
-          fy += fyi;
-          mz += ai * c.fs + c.m_roll;
-          wfx[poly] -= fxi;
-          wfy[poly] -= fyi;
-          if (cache) {
-            if (my_poly == -1 || my_poly == poly) {
-              my_poly = poly;
-              my_wfx -= fxi;
-              my_wfy -= fyi;
-            } else {
-              my_poly = -2;
-            }
-          }
-          if constexpr (E) {
-            e_dash += c.e_dashpot;
-            e_fric += c.e_friction;
-            e_wall += (fxi * uwx + fyi * uwy) * dt;
-          }
+      if (wstart[i] != wstart[i + 1]) {
+        WallTally t{fx, fy, mz};
+        wall_contacts<L, Rolling, E>(i, t, wfx, wfy);
+        fx = t.fx;
+        fy = t.fy;
+        mz = t.mz;
+        my_wfx = t.my_wfx;
+        my_wfy = t.my_wfy;
+        my_poly = t.my_poly;
+        if constexpr (E) {
+          e_dash += t.e_dash;
+          e_fric += t.e_fric;
+          e_roll += t.e_roll;
+          e_wall += t.e_wall;
         }
       }
       if (has_ext) {
@@ -944,72 +1052,6 @@ void Simulation::remove_failed_bonds() {
   bonds_.strength.resize(kept);
   bonds_.failed.assign(kept, 0);
   build_bond_index();
-}
-
-// ---------------------------------------------------------------------------------------
-// Short-range attraction (contact_attraction.hpp)
-
-void Simulation::attraction_pass() {
-  // Runs after pair_pass(), which has written each pair's contact force: adds the central
-  // attraction to it. A flat, branch-free loop over the pairs in blocks (vectorised, like
-  // pair_pass); the list covers every pair within the range (rebuild() extends the
-  // cut-off by range_).
-  const std::size_t np = pairs_.size();
-  const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
-  const double* x_ = p_.x.data();
-  const double* y_ = p_.y.data();
-  const double* rad_ = p_.radius.data();
-  const double* im_ = p_.inv_mass.data();
-  const std::uint16_t* mat_p = p_.material.data();
-  const std::uint32_t* ii_ = pairs_.i.data();
-  const std::uint32_t* jj_ = pairs_.j.data();
-  double* ofx_ = pairs_.out_fx.data();
-  double* ofy_ = pairs_.out_fy.data();
-  const PairParams* table = mat_.pairs().data();
-  const std::size_t nm = mat_.size();
-
-  auto block = [=](std::size_t q0, std::size_t q1, auto params) {
-    const double* __restrict x = x_, * __restrict y = y_, * __restrict rad = rad_,
-                             * __restrict im = im_;
-    const std::uint16_t* __restrict mat = mat_p;
-    const std::uint32_t* __restrict ii = ii_, * __restrict jj = jj_;
-    double* __restrict ofx = ofx_, * __restrict ofy = ofy_;
-#pragma omp simd
-    for (std::size_t q = q0; q < q1; ++q) {
-      const std::uint32_t i = ii[q], j = jj[q];
-      const double dx = x[j] - x[i], dy = y[j] - y[i];
-      const double d2 = dx * dx + dy * dy;
-      const bool ok = d2 > 0.0 && im[i] + im[j] > 0.0;  // coincident or both fixed: nothing
-      const double inv = 1.0 / std::sqrt(ok ? d2 : 1.0);
-      double f0, inv_d0;
-      params(mat[i], mat[j], f0, inv_d0);
-      const double gap = d2 * inv - rad[i] - rad[j];  // d - R_i - R_j
-      const double f = ok ? attraction::force(f0, inv_d0, gap) * inv : 0.0;
-      // Pulls i towards j (+n) and j towards i.
-      ofx[q] += f * dx;
-      ofy[q] += f * dy;
-    }
-  };
-
-  const std::uint8_t* skip = skip_valid_ ? pair_skip_.data() : nullptr;  // as pair_pass
-  for_each_index(nb, static_cast<std::int64_t>(np) >= s_.parallel_min, [&](std::int64_t b) {
-    if (skip != nullptr && skip[b]) return;
-    const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
-    const std::size_t q1 = std::min(np, q0 + kBlock);
-    if (nm == 1) {
-      const double f0c = table[0].arr_f0, inv_d0c = table[0].arr_inv_d0;
-      block(q0, q1, [=](std::uint16_t, std::uint16_t, double& f0, double& inv_d0) {
-        f0 = f0c;
-        inv_d0 = inv_d0c;
-      });
-    } else {
-      block(q0, q1, [=](std::uint16_t a, std::uint16_t c, double& f0, double& inv_d0) {
-        const PairParams& pp = table[a * nm + c];
-        f0 = pp.arr_f0;
-        inv_d0 = pp.arr_inv_d0;
-      });
-    }
-  });
 }
 
 // ---------------------------------------------------------------------------------------

@@ -64,6 +64,8 @@ struct SearchStats {
   std::uint64_t steps = 0;
   std::uint64_t fell_asleep = 0;  ///< disks that fell asleep (a disk may sleep many times)
   std::uint64_t woke = 0;         ///< disks woken (not counting wake_all())
+  /// Pair blocks per chunk of the pair pass at the last build; 0 = it runs on one thread.
+  std::int64_t pair_chunk_blocks = 0;
 };
 
 class Simulation {
@@ -71,6 +73,8 @@ class Simulation {
   /// Particles per block of the energy partial sums (a fixed order: totals do not depend
   /// on the thread count).
   static constexpr std::size_t kBlock = 256;
+  /// Most pair blocks per chunk of the pair pass (see pair_pass()).
+  static constexpr std::int64_t kMaxChunkBlocks = 64;
 
   /// Takes the scene; validates it (finite state, radii and densities > 0, initial
   /// overlaps within settings.max_initial_overlap, a time step below the stable limit)
@@ -173,9 +177,18 @@ class Simulation {
   void pair_pass();
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_pass();
+  /// Sums of one disk's wall contacts (wall_contacts()).
+  struct WallTally {
+    double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
+    double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_wall = 0.0;  ///< energies [J]
+    double my_wfx = 0.0, my_wfy = 0.0;  ///< its wall reaction [N] (sleeping cache)
+    std::int32_t my_poly = -1;          ///< its polyline; -2 = more than one
+  };
+  template <ContactLaw L, bool Rolling, bool E>
+  [[gnu::noinline]] void wall_contacts(std::size_t i, WallTally& t, double* wfx, double* wfy);
   void drift();
   void bond_pass();
-  void attraction_pass();
+  void ensure_pair_outputs();
   void pore_pass();
   [[nodiscard]] bond::Params bond_params(std::uint32_t i, std::uint32_t j) const;
   void remove_failed_bonds();
@@ -206,6 +219,8 @@ class Simulation {
   double r_max_ = 0.0;
 
   PairList pairs_;
+  PairList spare_;  ///< scratch: the previous list's arrays, reused by the next build
+  std::vector<std::vector<std::uint32_t>> scan_;  ///< scratch: partners found per thread
   WallList wc_;
   BondList bonds_;
   std::vector<BondBreak> breaks_;
@@ -214,6 +229,9 @@ class Simulation {
   /// of (largest speed x dt) [m]. Conservative, and needs no stored start positions.
   double max_disp_ = 0.0;
   bool needs_rebuild_ = true;
+  /// Pair blocks per chunk of the pair pass: no particle is in two chunks of the same
+  /// parity (pair_pass()); 0 = no such chunk size, the pass runs on one thread.
+  std::int64_t chunk_blocks_ = 0;
   bool forces_ready_ = false;
   SearchStats stats_;
 

@@ -75,8 +75,6 @@ void Simulation::visit_state(StateVisitor& v) {
   v.item("pairs.out_fy", pairs_.out_fy);
   v.item("pairs.out_mi", pairs_.out_mi);
   v.item("pairs.out_mj", pairs_.out_mj);
-  v.item("pairs.col_start", pairs_.col_start);
-  v.item("pairs.col_pair", pairs_.col_pair);
   v.item("wc.start", wc_.start);
   v.item("wc.feature", wc_.feature);
   v.item("wc.hist_t", wc_.hist_t);

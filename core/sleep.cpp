@@ -43,6 +43,9 @@ void Simulation::set_sleep(const SleepOptions& o) {
     std::vector<std::uint8_t>().swap(asleep_);
     std::vector<std::uint32_t>().swap(calm_);
     std::vector<std::uint8_t>().swap(woke_);
+    // No per-pair force buffers without sleeping (ensure_pair_outputs()).
+    for (auto* v : {&pairs_.out_fx, &pairs_.out_fy, &pairs_.out_mi, &pairs_.out_mj})
+      std::vector<double>().swap(*v);
   }
   sleeping_ = 0;
   skip_valid_ = false;

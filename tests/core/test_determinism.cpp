@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "tests/core/scene.hpp"
@@ -14,6 +15,8 @@ using namespace runout::test;
 namespace {
 struct Final {
   std::vector<double> x, y;  // by particle id
+  std::int64_t chunk_blocks = 0;  // pair blocks per chunk of the pair pass at the end
+  std::size_t pair_blocks = 0;    // blocks of Simulation::kBlock pairs
 };
 
 Final run_collapse(int threads, int reorder_every, ContactLaw law) {
@@ -37,6 +40,8 @@ Final run_collapse(int threads, int reorder_every, ContactLaw law) {
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.run(1500);
   Final f;
+  f.chunk_blocks = sim.stats().pair_chunk_blocks;
+  f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
   f.x.resize(sim.particles().size());
   f.y.resize(sim.particles().size());
   for (std::size_t i = 0; i < sim.particles().size(); ++i) {
@@ -57,6 +62,66 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
     EXPECT_EQ(a.y, b.y);
     EXPECT_EQ(a.x, c.x) << "result depends on the thread count";
     EXPECT_EQ(a.y, c.y);
+  }
+}
+
+// A dense block of 2400 touching disks (rows 0.99 diameters apart: 1 % overlap) slumping
+// under tilted gravity, 300 steps. In cell order, the pair pass runs chunks of pairs in
+// parallel (even chunks, then odd ones); with the particles stored in a scrambled order and
+// never re-ordered, the partners of a row spread over the whole block, and only chunks as
+// large as half the list keep the parities apart (one chunk per parity: one thread). Either way the
+// thread count changes nothing, bit for bit.
+static Final run_dense(int threads, bool scrambled) {
+  omp_set_num_threads(threads);
+  const Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+  const int nx = 60, ny = 40;
+  std::vector<int> order(nx * ny);
+  for (int k = 0; k < nx * ny; ++k) order[k] = scrambled ? (k * 1031) % (nx * ny) : k;  // 1031 prime
+  Particles p;
+  for (int k : order) {
+    const int i = k % nx, j = k / nx;
+    p.add(0.5 + 0.99 * i + 0.495 * (j % 2), 0.5 + 0.99 * 0.866 * j, 0.5, 1570.0);
+  }
+  Walls w;
+  w.add_polyline({0.0, 0.0, 300.0}, {60.0, 0.0, 0.0});
+  Settings s;
+  s.dt = 2e-4;
+  s.law = ContactLaw::Hooke;
+  s.reorder_every = scrambled ? 0 : 1;
+  s.parallel_min = 0;
+  s.max_initial_overlap = 0.05;
+  Simulation sim(p, w, table_of(mat), s);
+  sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+  sim.run(300);
+  Final f;
+  f.chunk_blocks = sim.stats().pair_chunk_blocks;
+  f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
+  f.x.resize(sim.particles().size());
+  f.y.resize(sim.particles().size());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    f.x[sim.particles().id[i]] = sim.particles().x[i];
+    f.y[sim.particles().id[i]] = sim.particles().y[i];
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  return f;
+}
+
+TEST(Determinism, PairChunksGiveTheSameNumbersOnAnyThreadCount) {
+  for (const bool scrambled : {false, true}) {
+    const Final a = run_dense(1, scrambled);
+    const Final c = run_dense(2, scrambled);
+    if (scrambled) {
+      // No parallel chunks: none found, or one chunk per parity.
+      EXPECT_TRUE(c.chunk_blocks == 0 || c.pair_blocks <= 2 * static_cast<std::size_t>(c.chunk_blocks))
+          << c.chunk_blocks << " blocks per chunk of " << c.pair_blocks;
+    } else {
+      EXPECT_GT(c.chunk_blocks, 0);  // parallel, with at least two chunks of one parity
+      EXPECT_GE(c.pair_blocks, 3 * static_cast<std::size_t>(c.chunk_blocks));
+    }
+    EXPECT_EQ(a.x, c.x) << "result depends on the thread count (scrambled " << scrambled << ")";
+    EXPECT_EQ(a.y, c.y);
+    std::printf("[ measured ] scrambled %d: %zu pair blocks, %lld blocks per chunk\n", scrambled,
+                c.pair_blocks, static_cast<long long>(c.chunk_blocks));
   }
 }
 
