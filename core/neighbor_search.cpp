@@ -398,7 +398,7 @@ void Simulation::rebuild() {
   needs_rebuild_ = false;
   skip_valid_ = false;  // new lists, zeroed force buffers: the next step computes everything
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
-  for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_, &blk_damping_, &blk_walls_, &blk_ext_})
+  for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_})
     v->resize(std::max(v->size(), nb), 0.0);
 }
 

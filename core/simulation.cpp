@@ -310,10 +310,9 @@ void Simulation::evaluate_forces() {
   // Forces at the initial state: no history increment and no dissipation (dt = 0).
   const double dt = dt_;
   dt_ = 0.0;
-  pair_pass<L, Rolling, E>();  // with the attraction
   if (pore_) pore_pass();
   if (!bonds_.i.empty()) bond_pass();
-  particle_pass<L, Rolling, E, false>();
+  pair_pass<L, Rolling, E, false>();  // with the attraction, then the particle pass
   dt_ = dt;
   forces_ready_ = true;
 }
@@ -323,10 +322,10 @@ void Simulation::step_impl() {
   if (!forces_ready_) evaluate_forces<L, Rolling, E>();
   drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
   if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) rebuild();
-  pair_pass<L, Rolling, E>();                // F(t+dt), with the attraction
-  if (pore_) pore_pass();
+  if (pore_) pore_pass();                    // F(t+dt): pore water, bonds,
   if (!bonds_.i.empty()) bond_pass();
-  particle_pass<L, Rolling, E, true>();      // eq. 3: second half kick
+  pair_pass<L, Rolling, E, true>();          // pairs and attraction, then the particle
+                                             // pass with the second half kick (eq. 3)
   if (!bonds_.i.empty()) remove_failed_bonds();
   if (s_.sleep.enabled) sleep_update();
   time_ += dt_;
@@ -342,12 +341,15 @@ void Simulation::drift() {
   double* __restrict vx = p_.vx.data();
   double* __restrict vy = p_.vy.data();
   double* __restrict w = p_.omega.data();
-  const double* __restrict fx = p_.fx.data();
-  const double* __restrict fy = p_.fy.data();
-  const double* __restrict mz = p_.moment.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
   const std::uint8_t* __restrict sl = sleeping_ > 0 ? asleep_.data() : nullptr;
+  // Without sleeping, the forces are zeroed here, where they are read anyway, for the pair
+  // pass to add to (with sleeping, quiet disks keep theirs: the pair pass zeroes the rest).
+  const bool zero = !s_.sleep.enabled;
   // Half kick and drift of particle i; returns its squared speed. Sleeping disks stay.
   auto kick_drift = [=](std::int64_t i) {
     if (sl != nullptr && sl[i]) return 0.0;
@@ -355,6 +357,7 @@ void Simulation::drift() {
     vx[i] += h * (fx[i] * im[i] + gx * mobile);
     vy[i] += h * (fy[i] * im[i] + gy * mobile);
     w[i] += h * mz[i] * ii[i];
+    if (zero) fx[i] = fy[i] = mz[i] = 0.0;
     x[i] += vx[i] * dt;
     y[i] += vy[i] * dt;
     return vx[i] * vx[i] + vy[i] * vy[i];
@@ -367,6 +370,7 @@ void Simulation::drift() {
     for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
   }
   max_disp_ += std::sqrt(v2max) * dt;
+  forces_zeroed_ = zero;
   double wall_step = 0.0;  // largest wall displacement this step [m]
   for (int k = 0; k < w_.polyline_count(); ++k) {
     const double ux = w_.velocity_x[k], uy = w_.velocity_y[k];
@@ -377,7 +381,7 @@ void Simulation::drift() {
   wall_shift_ += wall_step;
 }
 
-template <ContactLaw L, bool Rolling, bool E>
+template <ContactLaw L, bool Rolling, bool E, bool Integrate>
 void Simulation::pair_pass() {
   // One flat loop over the listed pairs, in blocks of kBlock. The body is free of branches,
   // so the compiler vectorises it (SIMD over pairs, gathers for the particles); it writes
@@ -552,12 +556,14 @@ void Simulation::pair_pass() {
   double* __restrict pfx = p_.fx.data();
   double* __restrict pfy = p_.fy.data();
   double* __restrict pmz = p_.moment.data();
-  for_each_index(static_cast<std::int64_t>(block_count(n)),
-                 static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
-    const std::size_t i1 = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
-    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i1; ++i)
-      if (quiet == nullptr || !quiet[i]) pfx[i] = pfy[i] = pmz[i] = 0.0;
-  });
+  if (!forces_zeroed_)  // drift() zeroes them without sleeping
+    for_each_index(static_cast<std::int64_t>(block_count(n)),
+                   static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
+      const std::size_t i1 = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+      for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i1; ++i)
+        if (quiet == nullptr || !quiet[i]) pfx[i] = pfy[i] = pmz[i] = 0.0;
+    });
+  forces_zeroed_ = false;
   const std::int64_t cb = std::max<std::int64_t>(chunk_blocks_, 1);
   const std::int64_t nchunk = (nb + cb - 1) / cb;
   auto chunk = [&](std::int64_t c) {
@@ -603,9 +609,37 @@ void Simulation::pair_pass() {
   };
   // Even chunks, then odd chunks (k-th chunk of a parity: 2k + parity).
   const bool parallel = chunk_blocks_ > 0 && static_cast<std::int64_t>(np) >= s_.parallel_min;
+  // The particle pass, fused: with chunks that keep the parities apart, the disks of range
+  // c = [i of the first pair of chunk c, that of chunk c+1) are in chunks c-1 and c only
+  // (chunk c-2 ends below them, chunk c+1 starts above). So once the even chunks are done,
+  // odd chunk c completes ranges c and c+1 (and chunk 1 range 0), and passes them on while
+  // their data are in cache. Per disk the work is that of particle_pass(); the sums go by
+  // range, in range order.
+  const bool fuse = chunk_blocks_ > 0 && nchunk >= 3;
+  auto range_start = [&](std::int64_t c) -> std::size_t {
+    if (c <= 0) return 0;
+    if (c >= nchunk) return n;
+    return ii_[static_cast<std::size_t>(c * cb) * kBlock];
+  };
+  auto finish = [&](std::int64_t c) {
+    particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), c);
+  };
+  if (fuse) {
+    particle_pass_begin();
+    range_sums_.assign(static_cast<std::size_t>(nchunk) * range_stride(), 0.0);
+  }
   for (std::int64_t parity = 0; parity < 2; ++parity)
-    for_each_index((nchunk - parity + 1) / 2, parallel,
-                   [&](std::int64_t k) { chunk(2 * k + parity); });
+    for_each_index((nchunk - parity + 1) / 2, parallel, [&](std::int64_t k) {
+      const std::int64_t c = 2 * k + parity;
+      chunk(c);
+      if (fuse && parity == 1) {
+        if (c == 1) finish(0);
+        finish(c);
+        if (c + 1 < nchunk) finish(c + 1);
+      }
+    });
+  if (fuse) particle_pass_end<E>(nchunk);
+  else particle_pass<L, Rolling, E, Integrate>();
 }
 
 // Contacts of disk i with its wall candidates (the segment interiors and end points of
@@ -711,8 +745,31 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
 
 template <ContactLaw L, bool Rolling, bool E, bool Integrate>
 void Simulation::particle_pass() {
+  particle_pass_begin();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>(block_count(n));
+  range_sums_.assign(static_cast<std::size_t>(nb) * range_stride(), 0.0);
+  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
+    particle_range<L, Rolling, E, Integrate>(static_cast<std::size_t>(b) * kBlock,
+                                             std::min(n, static_cast<std::size_t>(b + 1) * kBlock), b);
+  });
+  particle_pass_end<E>(nb);
+}
+
+void Simulation::particle_pass_begin() {
+  if (s_.sleep.enabled) {
+    const std::size_t n = p_.size();
+    sleep_wfx_.resize(n);
+    sleep_wfy_.resize(n);
+    sleep_wpoly_.resize(n);
+  }
+}
+
+// Disks [i0, i1) after their pair forces are summed: bonds, walls, external and pore-water
+// forces, local damping, then the second half kick (eq. 3). Energies and wall reactions go
+// to range r of range_sums_, summed in range order by particle_pass_end().
+template <ContactLaw L, bool Rolling, bool E, bool Integrate>
+void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) {
   const double dt = dt_, h = 0.5 * dt_;
   const double gx = s_.gravity_x, gy = s_.gravity_y;
   const double alpha = s_.local_damping;
@@ -742,125 +799,123 @@ void Simulation::particle_pass() {
   const std::uint8_t* __restrict quiet = skip_valid_ ? quiet_.data() : nullptr;
   const std::uint8_t* __restrict sl = sleeping_ > 0 ? asleep_.data() : nullptr;
   const bool cache = s_.sleep.enabled;
-  if (cache) {
-    sleep_wfx_.resize(n);
-    sleep_wfy_.resize(n);
-    sleep_wpoly_.resize(n);
-  }
-  std::vector<double> blk_wfx(static_cast<std::size_t>(nb) * npoly, 0.0);
-  std::vector<double> blk_wfy(static_cast<std::size_t>(nb) * npoly, 0.0);
-
-  for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
-    [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
-                           e_ext = 0.0;
-    double* wfx = blk_wfx.data() + b * npoly;
-    double* wfy = blk_wfy.data() + b * npoly;
-    const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
-    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
-      if (quiet != nullptr && quiet[i]) {
-        if (sleep_wpoly_[i] >= 0) {
-          wfx[sleep_wpoly_[i]] += sleep_wfx_[i];
-          wfy[sleep_wpoly_[i]] += sleep_wfy_[i];
-        }
-        continue;
+  [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
+                         e_ext = 0.0;
+  double* sums = range_sums_.data() + static_cast<std::size_t>(r) * range_stride();
+  double* wfx = sums + kRangeEnergies;
+  double* wfy = wfx + npoly;
+  for (std::size_t i = i0; i < i1; ++i) {
+    if (quiet != nullptr && quiet[i]) {
+      if (sleep_wpoly_[i] >= 0) {
+        wfx[sleep_wpoly_[i]] += sleep_wfx_[i];
+        wfy[sleep_wpoly_[i]] += sleep_wfy_[i];
       }
-      double fx = pfx[i], fy = pfy[i], mz = pmz[i];  // the pair forces (pair_pass())
-      double my_wfx = 0.0, my_wfy = 0.0;  // wall reaction of this disk (cache)
-      std::int32_t my_poly = -1;          // its polyline; -2 = more than one
-      // Parallel bonds.
-      if (has_bonds)
-        for (std::uint32_t c = bonds_.start[i]; c < bonds_.start[i + 1]; ++c) {
-          const std::uint32_t k = bonds_.index[c];
-          if (bonds_.i[k] == i) {
-            fx += bonds_.out_fx[k];
-            fy += bonds_.out_fy[k];
-            mz += bonds_.out_mi[k];
-          } else {
-            fx -= bonds_.out_fx[k];
-            fy -= bonds_.out_fy[k];
-            mz += bonds_.out_mj[k];
-          }
-        }
-      // Walls.
-      if (wstart[i] != wstart[i + 1]) {
-        WallTally t{fx, fy, mz};
-        wall_contacts<L, Rolling, E>(i, t, wfx, wfy);
-        fx = t.fx;
-        fy = t.fy;
-        mz = t.mz;
-        my_wfx = t.my_wfx;
-        my_wfy = t.my_wfy;
-        my_poly = t.my_poly;
-        if constexpr (E) {
-          e_dash += t.e_dash;
-          e_fric += t.e_fric;
-          e_roll += t.e_roll;
-          e_wall += t.e_wall;
+      continue;
+    }
+    double fx = pfx[i], fy = pfy[i], mz = pmz[i];  // the pair forces (pair_pass())
+    double my_wfx = 0.0, my_wfy = 0.0;  // wall reaction of this disk (cache)
+    std::int32_t my_poly = -1;          // its polyline; -2 = more than one
+    // Parallel bonds.
+    if (has_bonds)
+      for (std::uint32_t c = bonds_.start[i]; c < bonds_.start[i + 1]; ++c) {
+        const std::uint32_t k = bonds_.index[c];
+        if (bonds_.i[k] == i) {
+          fx += bonds_.out_fx[k];
+          fy += bonds_.out_fy[k];
+          mz += bonds_.out_mi[k];
+        } else {
+          fx -= bonds_.out_fx[k];
+          fy -= bonds_.out_fy[k];
+          mz += bonds_.out_mj[k];
         }
       }
-      if (has_ext) {
-        fx += fxe[i];
-        fy += fye[i];
-        if constexpr (E) e_ext += (fxe[i] * pvx[i] + fye[i] * pvy[i]) * dt;
-      }
-      if (has_pore) {  // pore_pass() booked their work
-        fx += fxp[i];
-        fy += fyp[i];
-      }
-      const double im = pim[i];
-      const bool mobile = im > 0.0;
-      // PFC local damping: F_d = -alpha |F| sign(v), per component, F unbalanced (gravity in).
-      if (alpha > 0.0 && mobile) {
-        const double ux = fx + pmass[i] * gx, uy = fy + pmass[i] * gy;
-        const double dfx = -alpha * std::abs(ux) * ((pvx[i] > 0.0) - (pvx[i] < 0.0));
-        const double dfy = -alpha * std::abs(uy) * ((pvy[i] > 0.0) - (pvy[i] < 0.0));
-        const double dmz = -alpha * std::abs(mz) * ((pw[i] > 0.0) - (pw[i] < 0.0));
-        fx += dfx;
-        fy += dfy;
-        mz += dmz;
-        if constexpr (E) e_damp -= (dfx * pvx[i] + dfy * pvy[i] + dmz * pw[i]) * dt;
-      }
-      pfx[i] = fx;
-      pfy[i] = fy;
-      pmz[i] = mz;
-      if (cache) {
-        sleep_wfx_[i] = my_wfx;
-        sleep_wfy_[i] = my_wfy;
-        sleep_wpoly_[i] = my_poly;
-      }
-      if constexpr (Integrate) {
-        if (mobile && !(sl != nullptr && sl[i])) {
-          pvx[i] += h * (fx * im + gx);
-          pvy[i] += h * (fy * im + gy);
-          pw[i] += h * mz * pii[i];
-        }
+    // Walls.
+    if (wstart[i] != wstart[i + 1]) {
+      WallTally t{fx, fy, mz};
+      wall_contacts<L, Rolling, E>(i, t, wfx, wfy);
+      fx = t.fx;
+      fy = t.fy;
+      mz = t.mz;
+      my_wfx = t.my_wfx;
+      my_wfy = t.my_wfy;
+      my_poly = t.my_poly;
+      if constexpr (E) {
+        e_dash += t.e_dash;
+        e_fric += t.e_fric;
+        e_roll += t.e_roll;
+        e_wall += t.e_wall;
       }
     }
-    if constexpr (E) {
-      blk_dashpot_[b] += e_dash;
-      blk_friction_[b] += e_fric;
-      blk_rolling_[b] += e_roll;
-      blk_damping_[b] += e_damp;
-      blk_walls_[b] += e_wall;
-      blk_ext_[b] += e_ext;
+    if (has_ext) {
+      fx += fxe[i];
+      fy += fye[i];
+      if constexpr (E) e_ext += (fxe[i] * pvx[i] + fye[i] * pvy[i]) * dt;
     }
-  });
-  for (int k = 0; k < npoly; ++k) {
-    double sx = 0.0, sy = 0.0;
-    for (std::int64_t b = 0; b < nb; ++b) {
-      sx += blk_wfx[b * npoly + k];
-      sy += blk_wfy[b * npoly + k];
+    if (has_pore) {  // pore_pass() booked their work
+      fx += fxp[i];
+      fy += fyp[i];
     }
-    wall_fx_[k] = sx;
-    wall_fy_[k] = sy;
+    const double im = pim[i];
+    const bool mobile = im > 0.0;
+    // PFC local damping: F_d = -alpha |F| sign(v), per component, F unbalanced (gravity in).
+    if (alpha > 0.0 && mobile) {
+      const double ux = fx + pmass[i] * gx, uy = fy + pmass[i] * gy;
+      const double dfx = -alpha * std::abs(ux) * ((pvx[i] > 0.0) - (pvx[i] < 0.0));
+      const double dfy = -alpha * std::abs(uy) * ((pvy[i] > 0.0) - (pvy[i] < 0.0));
+      const double dmz = -alpha * std::abs(mz) * ((pw[i] > 0.0) - (pw[i] < 0.0));
+      fx += dfx;
+      fy += dfy;
+      mz += dmz;
+      if constexpr (E) e_damp -= (dfx * pvx[i] + dfy * pvy[i] + dmz * pw[i]) * dt;
+    }
+    pfx[i] = fx;
+    pfy[i] = fy;
+    pmz[i] = mz;
+    if (cache) {
+      sleep_wfx_[i] = my_wfx;
+      sleep_wfy_[i] = my_wfy;
+      sleep_wpoly_[i] = my_poly;
+    }
+    if constexpr (Integrate) {
+      if (mobile && !(sl != nullptr && sl[i])) {
+        pvx[i] += h * (fx * im + gx);
+        pvy[i] += h * (fy * im + gy);
+        pw[i] += h * mz * pii[i];
+      }
+    }
   }
   if constexpr (E) {
-    dissipated_.dissipated_dashpot += sum_blocks(blk_dashpot_);
-    dissipated_.dissipated_friction += sum_blocks(blk_friction_);
-    dissipated_.dissipated_rolling += sum_blocks(blk_rolling_);
-    dissipated_.dissipated_local_damping += sum_blocks(blk_damping_);
-    dissipated_.work_walls += sum_blocks(blk_walls_);
-    dissipated_.work_external += sum_blocks(blk_ext_);
+    sums[0] = e_dash;
+    sums[1] = e_fric;
+    sums[2] = e_roll;
+    sums[3] = e_damp;
+    sums[4] = e_wall;
+    sums[5] = e_ext;
+  }
+}
+
+// Sums the nr ranges of the particle pass in order: wall forces and dissipated energies.
+template <bool E>
+void Simulation::particle_pass_end(std::int64_t nr) {
+  const int npoly = w_.polyline_count();
+  const std::size_t stride = range_stride();
+  auto total = [&](std::size_t k) {
+    double t = 0.0;
+    for (std::int64_t r = 0; r < nr; ++r) t += range_sums_[static_cast<std::size_t>(r) * stride + k];
+    return t;
+  };
+  for (int k = 0; k < npoly; ++k) {
+    wall_fx_[k] = total(kRangeEnergies + k);
+    wall_fy_[k] = total(kRangeEnergies + npoly + k);
+  }
+  if constexpr (E) {
+    // The pair pass's sums per pair block, then the particle pass's per range.
+    dissipated_.dissipated_dashpot += sum_blocks(blk_dashpot_) + total(0);
+    dissipated_.dissipated_friction += sum_blocks(blk_friction_) + total(1);
+    dissipated_.dissipated_rolling += sum_blocks(blk_rolling_) + total(2);
+    dissipated_.dissipated_local_damping += total(3);
+    dissipated_.work_walls += total(4);
+    dissipated_.work_external += total(5);
   }
 }
 

@@ -173,10 +173,20 @@ class Simulation {
   void step_impl();
   template <ContactLaw L, bool Rolling, bool E>
   void evaluate_forces();
-  template <ContactLaw L, bool Rolling, bool E>
+  template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void pair_pass();
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_pass();
+  void particle_pass_begin();
+  template <ContactLaw L, bool Rolling, bool E, bool Integrate>
+  void particle_range(std::size_t i0, std::size_t i1, std::int64_t r);
+  template <bool E>
+  void particle_pass_end(std::int64_t nr);
+  /// Per range of the particle pass: 6 energies [J], then wall reactions x, y per polyline [N].
+  static constexpr std::size_t kRangeEnergies = 6;
+  [[nodiscard]] std::size_t range_stride() const {
+    return kRangeEnergies + 2 * static_cast<std::size_t>(w_.polyline_count());
+  }
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
@@ -233,6 +243,7 @@ class Simulation {
   /// parity (pair_pass()); 0 = no such chunk size, the pass runs on one thread.
   std::int64_t chunk_blocks_ = 0;
   bool forces_ready_ = false;
+  bool forces_zeroed_ = false;  ///< drift() zeroed p_.fx, fy, moment for the pair pass
   SearchStats stats_;
 
   // Wall grid: wall segments binned to cells, rebuilt with the lists.
@@ -243,7 +254,8 @@ class Simulation {
 
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.
-  std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_, blk_damping_, blk_walls_, blk_ext_;
+  std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
+  std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
 

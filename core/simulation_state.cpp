@@ -132,9 +132,6 @@ void Simulation::visit_state(StateVisitor& v) {
   v.item("blk.dashpot", blk_dashpot_);
   v.item("blk.friction", blk_friction_);
   v.item("blk.rolling", blk_rolling_);
-  v.item("blk.damping", blk_damping_);
-  v.item("blk.walls", blk_walls_);
-  v.item("blk.ext", blk_ext_);
   v.item("blk.pore_work", blk_pore_work_);
   v.item("blk.pore_drag", blk_pore_drag_);
   // Pore water (set by a trigger during the run).
