@@ -164,7 +164,7 @@ void Simulation::rebuild() {
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
     for (std::int64_t k = 0; k < ni; ++k)
       cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
-    std::iota(sorted.begin(), sorted.end(), 0u);
+    std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept
   }
 
   // Sleep states follow the re-ordering.
@@ -190,9 +190,12 @@ void Simulation::rebuild() {
 
   // 3. The previous list (pairs_) carries the history over; the new one is built in the
   //    spare list, whose arrays keep their capacity from build to build (no allocation, no
-  //    page faults: the two lists coexist during a build in any case). Force buffers
+  //    page faults: the two lists coexist during a build in any case), but for the previous
+  //    owners (i), which are freed first. Force buffers
   //    (sleeping on) are allocated by the next pair pass (ensure_pair_outputs()).
   const bool had_lists = pairs_.row_start.size() == n + 1;
+  // The previous owners are not needed (rows give them): free them for the peak's sake.
+  std::vector<std::uint32_t>().swap(pairs_.i);
   const PairList& old = pairs_;
   // History of the pair (a, b) in current indices, or zeros: rows of the previous list hold
   // partners in ascending order, keyed by previous indices.
@@ -237,7 +240,7 @@ void Simulation::rebuild() {
         if (half_stencil && c64 < own) continue;
         const std::size_t c = static_cast<std::size_t>(c64);
         for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
-          const std::uint32_t j = sorted[s];
+          const std::uint32_t j = half_stencil ? s : sorted[s];  // re-ordered: in cell order
           if (j <= i) continue;
           const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
           const double cut = ri + p_.radius[j] + skin + range;
@@ -253,12 +256,14 @@ void Simulation::rebuild() {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
-    std::vector<std::uint32_t>& buf = scan_[t];
+    // Thread 0's rows come first: it scans straight into the new list's partners.
+    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan_[t];
     buf.clear();
-    // Room for this range's share of the previous list's pairs, with 5 % to spare (growth
-    // by doubling, should it be short, would hold up to twice the memory).
+    // Room for this range's share of the previous list's pairs (thread 0: all of them),
+    // with 5 % to spare (growth by doubling, should it be short, would hold up to twice the
+    // memory).
     if (had_lists) {
-      const std::size_t want = old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
+      const std::size_t want = t == 0 ? old.size() : old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
       if (buf.capacity() < want + want / 50) {
         std::vector<std::uint32_t>().swap(buf);
         buf.reserve(want + want / 20);
@@ -275,7 +280,8 @@ void Simulation::rebuild() {
       std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
       const std::size_t np = next.row_start[n];
       resize_reusing(next.i, np);
-      resize_reusing(next.j, np);
+      if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps thread 0's rows
+      next.j.resize(np);
       resize_reusing(next.hist_t, np);
       resize_reusing(next.hist_r, rolling_ ? np : 0);
     }
