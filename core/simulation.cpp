@@ -387,12 +387,14 @@ void Simulation::pair_pass() {
   // so the compiler vectorises it (SIMD over pairs, gathers for the particles); it writes
   // each pair's force and moments into a buffer (on the stack, or the list's out_* arrays
   // with sleeping on, kept between steps), to which the attraction is added. A plain loop
-  // then adds the buffer to both particles (p_.fx, fy, moment) in pair order. Blocks run
-  // in chunks of chunk_blocks_: the even chunks in parallel, then the odd ones. rebuild()
-  // picks a chunk size for which no particle is in two chunks of the same parity (the list
-  // is in cell order, so a chunk spans a narrow band of particles), else all chunks run on
-  // one thread in the same order. Each particle thus gets its pair forces summed in one order whatever the
-  // thread count, and whether sleeping is on or off.
+  // then adds the buffer to both particles (p_.fx, fy, moment) in pair order. Blocks run in
+  // chunks of chunk_blocks_: the even chunks in parallel, then the odd ones. rebuild() picks
+  // a chunk size for which no particle is in two chunks of the same parity (the list is in
+  // cell order, so a chunk spans a narrow band of particles), else all chunks run on one
+  // thread in the same order. Each particle thus gets its pair forces summed in one order
+  // whatever the thread count, and whether sleeping is on or off. Then the particle pass
+  // (walls, bonds, external forces, damping, the second half kick), fused into the odd
+  // chunks where the chunks allow it (below), else as a pass of its own.
   const std::size_t np = pairs_.size();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
