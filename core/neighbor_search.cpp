@@ -191,8 +191,8 @@ void Simulation::rebuild() {
   // 3. The previous list (pairs_) carries the history over; the new one is built in the
   //    spare list, whose arrays keep their capacity from build to build (no allocation, no
   //    page faults: the two lists coexist during a build in any case), but for the previous
-  //    owners (i), which are freed first. Force buffers
-  //    (sleeping on) are allocated by the next pair pass (ensure_pair_outputs()).
+  //    owners (i), which are freed first. Force buffers (sleeping on) are allocated by the
+  //    next pair pass (ensure_pair_outputs()).
   const bool had_lists = pairs_.row_start.size() == n + 1;
   // The previous owners are not needed (rows give them): free them for the peak's sake.
   std::vector<std::uint32_t>().swap(pairs_.i);
@@ -212,9 +212,9 @@ void Simulation::rebuild() {
     }
   };
 
-  // 4. New half list: each thread scans a contiguous range of rows once into its own
-  //    buffer, then copies it into place. Rows are sorted by j, so the list does not depend
-  //    on the thread count.
+  // 4. New half list: each thread scans a contiguous range of rows once into a buffer
+  //    (thread 0 into the list itself), then the rows are copied into place with their
+  //    history. Rows are sorted by j, so the list does not depend on the thread count.
   PairList& next = spare_;
   const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
