@@ -362,8 +362,45 @@ void Simulation::drift() {
     y[i] += vy[i] * dt;
     return vx[i] * vx[i] + vy[i] * vy[i];
   };
+  // Without sleeping (no disk is asleep): the same arithmetic as a plain loop over a range,
+  // which the compiler vectorises (the per-disk branches of kick_drift() keep it scalar).
+  auto kick_drift_range = [=](std::int64_t i0, std::int64_t i1) {
+    double* __restrict x_ = x, * __restrict y_ = y, * __restrict vx_ = vx, * __restrict vy_ = vy,
+                       * __restrict om_ = w, * __restrict fx_ = fx, * __restrict fy_ = fy,
+                       * __restrict mz_ = mz;
+    const double* __restrict im_ = im, * __restrict ii_ = ii;
+    double m = 0.0;
+#pragma omp simd reduction(max : m)
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const double mobile = im_[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
+      const double ux = vx_[i] + h * (fx_[i] * im_[i] + gx * mobile);
+      const double uy = vy_[i] + h * (fy_[i] * im_[i] + gy * mobile);
+      vx_[i] = ux;
+      vy_[i] = uy;
+      om_[i] += h * mz_[i] * ii_[i];
+      fx_[i] = 0.0;
+      fy_[i] = 0.0;
+      mz_[i] = 0.0;
+      x_[i] += ux * dt;
+      y_[i] += uy * dt;
+      const double v2 = ux * ux + uy * uy;
+      m = m > v2 ? m : v2;
+    }
+    return m;
+  };
   double v2max = 0.0;
-  if (n >= s_.parallel_min) {  // see for_each_index()
+  const bool parallel = n >= s_.parallel_min;  // see for_each_index()
+  if (zero && sl == nullptr) {
+    const std::int64_t nb = (n + static_cast<std::int64_t>(kBlock) - 1) / static_cast<std::int64_t>(kBlock);
+    if (parallel) {
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+      for (std::int64_t b = 0; b < nb; ++b)
+        v2max = std::max(v2max, kick_drift_range(b * static_cast<std::int64_t>(kBlock),
+                                                 std::min(n, (b + 1) * static_cast<std::int64_t>(kBlock))));
+    } else {
+      v2max = kick_drift_range(0, n);
+    }
+  } else if (parallel) {
 #pragma omp parallel for schedule(static) reduction(max : v2max)
     for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
   } else {
