@@ -8,6 +8,8 @@
 #include <map>
 #include <string>
 
+#include <unistd.h>
+
 #include "app/scenario/scenario.hpp"
 
 namespace runout::scenario::testing {
@@ -37,7 +39,11 @@ inline std::filesystem::path work_folder() {
   static const std::filesystem::path dir = [] {
     auto d = std::filesystem::path(::testing::TempDir()) / "runout_app_tests";
     std::filesystem::create_directories(d);
-    std::ofstream(d / "p.csv") << "x_m,z_m\n0,10\n10,0\n";
+    // Written under a name of this process's own, then renamed: ctest runs test processes
+    // in parallel in this folder, and one must never read the file half-written by another.
+    const auto tmp = d / ("p.csv." + std::to_string(::getpid()));
+    std::ofstream(tmp) << "x_m,z_m\n0,10\n10,0\n";
+    std::filesystem::rename(tmp, d / "p.csv");
     return d;
   }();
   return dir;

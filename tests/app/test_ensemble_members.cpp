@@ -18,8 +18,12 @@ using scenario::testing::join;
 using scenario::testing::work_folder;
 
 // The base scenario with an [ensemble] section, written to a file (members_of reads it).
-scenario::Scenario with_ensemble(const std::string& section, const std::string& name = "e.toml") {
-  const auto file = work_folder() / name;
+// The file is named after the test: ctest runs these tests as parallel processes in one work
+// folder, and a shared name let one test read another's file (seen once under ASan: "reads
+// differently after a TOML round trip").
+scenario::Scenario with_ensemble(const std::string& section, const std::string& name = "") {
+  const std::string own = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto file = work_folder() / (name.empty() ? own + ".toml" : own + "-" + name);
   std::ofstream(file) << join(base_sections()) << section;
   return scenario::load_scenario(file);
 }
