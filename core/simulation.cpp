@@ -390,7 +390,7 @@ void Simulation::drift() {
   };
   double v2max = 0.0;
   const bool parallel = n >= s_.parallel_min;  // see for_each_index()
-  if (zero && sl == nullptr) {
+  if (zero) {  // sleeping off: no disk is asleep
     const std::int64_t nb = (n + static_cast<std::int64_t>(kBlock) - 1) / static_cast<std::int64_t>(kBlock);
     if (parallel) {
 #pragma omp parallel for schedule(static) reduction(max : v2max)

@@ -19,6 +19,21 @@ struct Final {
   std::size_t pair_blocks = 0;    // blocks of Simulation::kBlock pairs
 };
 
+// Positions by id and the pair pass's chunking at the end; restores the thread count.
+Final final_of(const Simulation& sim) {
+  Final f;
+  f.chunk_blocks = sim.stats().pair_chunk_blocks;
+  f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
+  f.x.resize(sim.particles().size());
+  f.y.resize(sim.particles().size());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    f.x[sim.particles().id[i]] = sim.particles().x[i];
+    f.y[sim.particles().id[i]] = sim.particles().y[i];
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  return f;
+}
+
 Final run_collapse(int threads, int reorder_every, ContactLaw law) {
   omp_set_num_threads(threads);
   Material mat = law == ContactLaw::Linear ? linear_material(1e7, 0.4, 0.2)
@@ -39,17 +54,7 @@ Final run_collapse(int threads, int reorder_every, ContactLaw law) {
   Simulation sim(p, w, table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.run(1500);
-  Final f;
-  f.chunk_blocks = sim.stats().pair_chunk_blocks;
-  f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
-  f.x.resize(sim.particles().size());
-  f.y.resize(sim.particles().size());
-  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-    f.x[sim.particles().id[i]] = sim.particles().x[i];
-    f.y[sim.particles().id[i]] = sim.particles().y[i];
-  }
-  omp_set_num_threads(omp_get_num_procs());
-  return f;
+  return final_of(sim);
 }
 }  // namespace
 
@@ -93,17 +98,7 @@ static Final run_dense(int threads, bool scrambled) {
   Simulation sim(p, w, table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.run(300);
-  Final f;
-  f.chunk_blocks = sim.stats().pair_chunk_blocks;
-  f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
-  f.x.resize(sim.particles().size());
-  f.y.resize(sim.particles().size());
-  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-    f.x[sim.particles().id[i]] = sim.particles().x[i];
-    f.y[sim.particles().id[i]] = sim.particles().y[i];
-  }
-  omp_set_num_threads(omp_get_num_procs());
-  return f;
+  return final_of(sim);
 }
 
 TEST(Determinism, PairChunksGiveTheSameNumbersOnAnyThreadCount) {
