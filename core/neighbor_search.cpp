@@ -48,18 +48,6 @@ Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std
   return g;
 }
 
-// Resizes v to n, reusing its capacity. When that is short, it reallocates with 2 %
-// headroom (the pair count drifts a little between builds), not with the doubling that
-// resize() applies, which would leave up to twice the memory in the spare list.
-template <class T>
-void resize_reusing(std::vector<T>& v, std::size_t n) {
-  if (v.capacity() < n) {
-    std::vector<T>().swap(v);
-    v.reserve(n + n / 50);
-  }
-  v.resize(n);
-}
-
 }  // namespace
 
 void Simulation::build_wall_grid() {
@@ -188,34 +176,34 @@ void Simulation::rebuild() {
     build_bond_index();
   }
 
-  // 3. The previous list (pairs_) carries the history over; the new one is built in the
-  //    spare list, whose arrays keep their capacity from build to build (no allocation, no
-  //    page faults: the two lists coexist during a build in any case), but for the previous
-  //    owners (i), which are freed first. Force buffers (sleeping on) are allocated by the
-  //    next pair pass (ensure_pair_outputs()).
+  // 3. The previous list (pairs_) carries the history over. The old and the new list
+  //    coexist during a build, which sets the kernel's peak memory: so the new list's
+  //    arrays are made one at a time, and each old array is freed as soon as it is read.
+  //    The previous owners (i) are not needed (rows give them): freed first.
   const bool had_lists = pairs_.row_start.size() == n + 1;
-  // The previous owners are not needed (rows give them): free them for the peak's sake.
-  std::vector<std::uint32_t>().swap(pairs_.i);
-  const PairList& old = pairs_;
-  // History of the pair (a, b) in current indices, or zeros: rows of the previous list hold
-  // partners in ascending order, keyed by previous indices.
-  auto old_history = [&](std::uint32_t a, std::uint32_t b, double& ht, double& hr) {
+  PairList old;
+  std::swap(old, pairs_);
+  std::vector<std::uint32_t>().swap(old.i);
+  for (auto* v : {&old.out_fx, &old.out_fy, &old.out_mi, &old.out_mj}) std::vector<double>().swap(*v);
+  // Index in the previous list of the pair (a, b) in current indices, or kNoPair: rows of
+  // the previous list hold partners in ascending order, keyed by previous indices.
+  constexpr std::uint32_t kNoPair = std::numeric_limits<std::uint32_t>::max();
+  auto old_pair = [&](std::uint32_t a, std::uint32_t b) -> std::uint32_t {
     const std::uint32_t oa = old_index[a], ob = old_index[b];
     const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
     for (std::uint32_t q = old.row_start[lo]; q < old.row_start[lo + 1]; ++q) {
       if (old.j[q] < hi) continue;
-      if (old.j[q] == hi) {
-        ht = old.hist_t[q];
-        if (rolling_) hr = old.hist_r[q];
-      }
-      return;
+      return old.j[q] == hi ? q : kNoPair;
     }
+    return kNoPair;
   };
 
   // 4. New half list: each thread scans a contiguous range of rows once into a buffer
-  //    (thread 0 into the list itself), then the rows are copied into place with their
-  //    history. Rows are sorted by j, so the list does not depend on the thread count.
-  PairList& next = spare_;
+  //    (thread 0 into the list itself), then the rows are copied into place, with the
+  //    index of each pair in the previous list (from). Rows are sorted by j, so the list
+  //    does not depend on the thread count.
+  PairList next;
+  std::vector<std::uint32_t> from;
   const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
   // build is then still beyond the range until the next build (half-skin criterion).
@@ -249,25 +237,20 @@ void Simulation::rebuild() {
       }
     if (!half_stencil) std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   };
-  scan_.resize(static_cast<std::size_t>(nthreads));
+  std::vector<std::vector<std::uint32_t>> scan(static_cast<std::size_t>(nthreads));
   next.row_start.assign(n + 1, 0);
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
-    // Thread 0's rows come first: it scans straight into the new list's partners.
-    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan_[t];
-    buf.clear();
-    // Room for this range's share of the previous list's pairs (thread 0: all of them),
-    // with 5 % to spare (growth by doubling, should it be short, would hold up to twice the
-    // memory).
+    // Thread 0's rows come first: it scans straight into the new list's partners, with room
+    // for all of them (the previous count and 2 % to spare; growth by doubling, should it be
+    // short, would hold up to twice the memory). The others reserve their share.
+    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan[t];
     if (had_lists) {
       const std::size_t want = t == 0 ? old.size() : old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
-      if (buf.capacity() < want + want / 50) {
-        std::vector<std::uint32_t>().swap(buf);
-        buf.reserve(want + want / 20);
-      }
+      buf.reserve(want + want / 50);
     }
     for (std::size_t i = i0; i < i1; ++i) {
       const std::size_t before = buf.size();
@@ -279,27 +262,49 @@ void Simulation::rebuild() {
     {
       std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
       const std::size_t np = next.row_start[n];
-      resize_reusing(next.i, np);
       if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps thread 0's rows
       next.j.resize(np);
-      resize_reusing(next.hist_t, np);
-      resize_reusing(next.hist_r, rolling_ ? np : 0);
+      // A first build grew thread 0's rows by doubling: give the excess back.
+      if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
+      from.resize(np);
     }
     std::uint32_t q = next.row_start[i0];
     std::size_t k = 0;
     for (std::size_t i = i0; i < i1; ++i)
       for (const std::uint32_t end = next.row_start[i + 1]; q < end; ++q, ++k) {
         const std::uint32_t j = buf[k];
-        next.i[q] = static_cast<std::uint32_t>(i);
-        next.j[q] = j;
-        double ht = 0.0, hr = 0.0;
-        if (had_lists) old_history(static_cast<std::uint32_t>(i), j, ht, hr);
-        next.hist_t[q] = ht;
-        if (rolling_) next.hist_r[q] = hr;
+        if (t > 0) next.j[q] = j;
+        from[q] = had_lists ? old_pair(static_cast<std::uint32_t>(i), j) : kNoPair;
       }
+    if (t > 0) std::vector<std::uint32_t>().swap(buf);
+  }
+  {
+    const std::size_t np = next.row_start[n];
+    const std::int64_t npi = static_cast<std::int64_t>(np);
+    const bool par = npi >= s_.parallel_min;
+    std::vector<std::uint32_t>().swap(old.j);
+    std::vector<std::uint32_t>().swap(old.row_start);
+    // One history array at a time: gather it, free the old one.
+    auto carry = [&](std::vector<double>& dst, std::vector<double>& src) {
+      dst.resize(np);
+      const double* __restrict s = src.data();
+      const std::uint32_t* __restrict f = from.data();
+      double* __restrict d = dst.data();
+#pragma omp parallel for schedule(static) if (par)
+      for (std::int64_t q = 0; q < npi; ++q) d[q] = f[q] == kNoPair ? 0.0 : s[f[q]];
+      std::vector<double>().swap(src);
+    };
+    carry(next.hist_t, old.hist_t);
+    if (rolling_) carry(next.hist_r, old.hist_r);
+    std::vector<std::uint32_t>().swap(from);
+    next.i.resize(np);
+    const std::int64_t nn = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
+    for (std::int64_t i = 0; i < nn; ++i)
+      for (std::uint32_t q = next.row_start[i]; q < next.row_start[i + 1]; ++q)
+        next.i[q] = static_cast<std::uint32_t>(i);
   }
   const std::size_t np = next.row_start[n];
-  for (auto* v : {&next.out_fx, &next.out_fy, &next.out_mi, &next.out_mj}) v->clear();
   // Chunks of pairs (pair_pass()) run in parallel, by parity, when no particle is in two
   // chunks of the same parity. The particles of a chunk are in [i of its first pair, the
   // largest j of its pairs] (rows are in i order, j > i). The chunk is the fewest blocks
@@ -329,7 +334,7 @@ void Simulation::rebuild() {
     }
     stats_.pair_chunk_blocks = chunk_blocks_;
   }
-  std::swap(pairs_, spare_);
+  pairs_ = std::move(next);
 
   // 5. Wall candidates, with history carried over by feature; rows filled per thread in
   //    contiguous ranges and joined in order, as for the pairs.

@@ -229,8 +229,6 @@ class Simulation {
   double r_max_ = 0.0;
 
   PairList pairs_;
-  PairList spare_;  ///< scratch: the previous list's arrays, reused by the next build
-  std::vector<std::vector<std::uint32_t>> scan_;  ///< scratch: partners found per thread
   WallList wc_;
   BondList bonds_;
   std::vector<BondBreak> breaks_;
