@@ -21,11 +21,8 @@
 int main(int argc, char** argv) {
   // Large arrays (particle state, contact lists) are mapped directly and returned to the
   // system when freed: resident memory then follows what the solver holds, not glibc's
-  // high-water mark after a contact-list rebuild. An explicit threshold also turns off
-  // glibc's raising of it (to the size of each freed mapping), which had put the 20k-disk
-  // scene's arrays (160-380 kB) back on the heap. 64 kB against 256 kB, runout bench,
-  // 20k disks, 1 thread: 260 against 290 B/particle (rolling), 240 against 270 (hooke).
-  mallopt(M_MMAP_THRESHOLD, 64 << 10);
+  // high-water mark after a contact-list rebuild.
+  mallopt(M_MMAP_THRESHOLD, 256 << 10);
   // Joins the MPI job when started by mpirun (app/batch/ranks.hpp); a no-op otherwise.
   runout::batch::MpiSession mpi(argc, argv);
   CLI::App app{"runout: debris-flow runout and hazard maps from slope cross-sections (2D DEM)"};

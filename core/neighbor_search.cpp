@@ -48,6 +48,18 @@ Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std
   return g;
 }
 
+// Resizes v to n, reusing its capacity: only elements beyond its current size are
+// initialised. When the capacity is short, it reallocates with 2 % headroom (the pair count
+// drifts a little between builds), not with the doubling that resize() applies.
+template <class T>
+void resize_reusing(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 50);
+  }
+  v.resize(n);
+}
+
 }  // namespace
 
 void Simulation::build_wall_grid() {
@@ -126,33 +138,39 @@ void Simulation::rebuild() {
   const Grid g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_ + range_,
                            std::max<std::size_t>(2 * n, 64));
   const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
-  std::vector<std::uint32_t> cell_of(n);
-  std::vector<std::uint32_t> cell_start(ncell + 1, 0);
+  // Scratch arrays are members, kept from build to build: no allocation, no page faults.
+  std::vector<std::uint32_t>& cell_of = cell_of_;
+  std::vector<std::uint32_t>& cell_start = cell_start_;
+  std::vector<std::uint32_t>& sorted = sorted_;  // particle indices in cell order
+  resize_reusing(cell_of, n);
+  cell_start.assign(ncell + 1, 0);
   const std::int64_t ni = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
   for (std::int64_t i = 0; i < ni; ++i)
     cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
   for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
-  std::vector<std::uint32_t> sorted(n);  // particle indices in cell order
-  {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  // Counting sort: cell_start[c] advances to the end of cell c as it fills, then the
+  // starts are shifted back in place.
+  resize_reusing(sorted, n);
+  for (std::size_t i = 0; i < n; ++i) sorted[cell_start[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t c = ncell; c > 0; --c) cell_start[c] = cell_start[c - 1];
+  cell_start[0] = 0;
 
   // 2. Optionally re-order the particles in cell order for cache locality. old_index maps
   //    a current index to the one the previous lists used.
-  std::vector<std::uint32_t> old_index(n);
+  std::vector<std::uint32_t>& old_index = old_index_;
+  resize_reusing(old_index, n);
   std::iota(old_index.begin(), old_index.end(), 0u);
   const bool reorder = s_.reorder_every > 0 &&
                        (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
   if (reorder) {
     p_.reorder(sorted);
     old_index.swap(sorted);
+    std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept (peak memory)
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
     for (std::int64_t k = 0; k < ni; ++k)
       cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
-    std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept
   }
 
   // Sleep states follow the re-ordering.
@@ -178,13 +196,22 @@ void Simulation::rebuild() {
 
   // 3. The previous list (pairs_) carries the history over. The old and the new list
   //    coexist during a build, which sets the kernel's peak memory: so the new list's
-  //    arrays are made one at a time, and each old array is freed as soon as it is read.
-  //    The previous owners (i) are not needed (rows give them): freed first.
+  //    per-pair arrays are made one at a time, each from a spare array of the previous build
+  //    (spare_u32_, spare_f64_) or an old array already read (no allocation, no page faults
+  //    once sizes settle). The previous owners (i) are not needed (rows give them): their
+  //    array takes the new partners.
   const bool had_lists = pairs_.row_start.size() == n + 1;
   PairList old;
   std::swap(old, pairs_);
-  std::vector<std::uint32_t>().swap(old.i);
-  for (auto* v : {&old.out_fx, &old.out_fy, &old.out_mi, &old.out_mj}) std::vector<double>().swap(*v);
+  PairList next;
+  next.j.swap(old.i);
+  next.j.clear();
+  next.row_start.swap(spare_rows_);
+  for (auto* v : {&old.out_fx, &old.out_fy, &old.out_mi, &old.out_mj}) v->clear();
+  next.out_fx.swap(old.out_fx);  // sleeping on: the force buffers keep their capacity
+  next.out_fy.swap(old.out_fy);
+  next.out_mi.swap(old.out_mi);
+  next.out_mj.swap(old.out_mj);
   // Index in the previous list of the pair (a, b) in current indices, or kNoPair: rows of
   // the previous list hold partners in ascending order, keyed by previous indices.
   constexpr std::uint32_t kNoPair = std::numeric_limits<std::uint32_t>::max();
@@ -202,8 +229,8 @@ void Simulation::rebuild() {
   //    (thread 0 into the list itself), then the rows are copied into place, with the
   //    index of each pair in the previous list (from). Rows are sorted by j, so the list
   //    does not depend on the thread count.
-  PairList next;
   std::vector<std::uint32_t> from;
+  from.swap(spare_u32_);
   const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
   // build is then still beyond the range until the next build (half-skin criterion).
@@ -237,8 +264,9 @@ void Simulation::rebuild() {
       }
     if (!half_stencil) std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   };
-  std::vector<std::vector<std::uint32_t>> scan(static_cast<std::size_t>(nthreads));
-  next.row_start.assign(n + 1, 0);
+  scan_.resize(static_cast<std::size_t>(nthreads));
+  resize_reusing(next.row_start, n + 1);
+  next.row_start[0] = 0;
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -247,10 +275,14 @@ void Simulation::rebuild() {
     // Thread 0's rows come first: it scans straight into the new list's partners, with room
     // for all of them (the previous count and 2 % to spare; growth by doubling, should it be
     // short, would hold up to twice the memory). The others reserve their share.
-    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan[t];
+    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan_[t];
+    buf.clear();
     if (had_lists) {
       const std::size_t want = t == 0 ? old.size() : old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
-      buf.reserve(want + want / 50);
+      if (buf.capacity() < want + want / 100) {
+        std::vector<std::uint32_t>().swap(buf);
+        buf.reserve(want + want / 50);
+      }
     }
     for (std::size_t i = i0; i < i1; ++i) {
       const std::size_t before = buf.size();
@@ -266,7 +298,7 @@ void Simulation::rebuild() {
       next.j.resize(np);
       // A first build grew thread 0's rows by doubling: give the excess back.
       if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
-      from.resize(np);
+      resize_reusing(from, np);
     }
     std::uint32_t q = next.row_start[i0];
     std::size_t k = 0;
@@ -276,28 +308,28 @@ void Simulation::rebuild() {
         if (t > 0) next.j[q] = j;
         from[q] = had_lists ? old_pair(static_cast<std::uint32_t>(i), j) : kNoPair;
       }
-    if (t > 0) std::vector<std::uint32_t>().swap(buf);
   }
   {
     const std::size_t np = next.row_start[n];
     const std::int64_t npi = static_cast<std::int64_t>(np);
     const bool par = npi >= s_.parallel_min;
-    std::vector<std::uint32_t>().swap(old.j);
-    std::vector<std::uint32_t>().swap(old.row_start);
-    // One history array at a time: gather it, free the old one.
+    spare_rows_.swap(old.row_start);
+    // One history array at a time: into the spare, which the old one then becomes.
     auto carry = [&](std::vector<double>& dst, std::vector<double>& src) {
-      dst.resize(np);
+      dst.swap(spare_f64_);
+      resize_reusing(dst, np);
       const double* __restrict s = src.data();
       const std::uint32_t* __restrict f = from.data();
       double* __restrict d = dst.data();
 #pragma omp parallel for schedule(static) if (par)
       for (std::int64_t q = 0; q < npi; ++q) d[q] = f[q] == kNoPair ? 0.0 : s[f[q]];
-      std::vector<double>().swap(src);
+      spare_f64_.swap(src);
     };
     carry(next.hist_t, old.hist_t);
     if (rolling_) carry(next.hist_r, old.hist_r);
-    std::vector<std::uint32_t>().swap(from);
-    next.i.resize(np);
+    spare_u32_.swap(from);
+    next.i.swap(old.j);  // read: it takes the new owners
+    resize_reusing(next.i, np);
     const std::int64_t nn = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
     for (std::int64_t i = 0; i < nn; ++i)
@@ -305,36 +337,8 @@ void Simulation::rebuild() {
         next.i[q] = static_cast<std::uint32_t>(i);
   }
   const std::size_t np = next.row_start[n];
-  // Chunks of pairs (pair_pass()) run in parallel, by parity, when no particle is in two
-  // chunks of the same parity. The particles of a chunk are in [i of its first pair, the
-  // largest j of its pairs] (rows are in i order, j > i). The chunk is the fewest blocks
-  // (1, 2, 4 .. kMaxChunkBlocks) for which that holds, for balance between the threads; it
-  // depends on the list alone, not on the thread count.
-  {
-    const std::size_t nblk = (np + kBlock - 1) / kBlock;
-    std::vector<std::uint32_t> blk_jmax(nblk, 0);
-    const std::int64_t nbi = static_cast<std::int64_t>(nblk);
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
-    for (std::int64_t b = 0; b < nbi; ++b) {
-      std::uint32_t m = 0;
-      const std::size_t q1 = std::min(np, static_cast<std::size_t>(b + 1) * kBlock);
-      for (std::size_t q = static_cast<std::size_t>(b) * kBlock; q < q1; ++q) m = std::max(m, next.j[q]);
-      blk_jmax[b] = m;
-    }
-    chunk_blocks_ = 0;  // none found: one thread
-    for (std::int64_t cb = 1; cb <= kMaxChunkBlocks && chunk_blocks_ == 0; cb *= 2) {
-      const std::size_t nchunk = (nblk + cb - 1) / cb;
-      bool ok = true;
-      for (std::size_t c = 0; ok && c + 2 < nchunk; ++c) {
-        std::uint32_t m = 0;
-        for (std::size_t b = c * cb; b < (c + 1) * cb; ++b) m = std::max(m, blk_jmax[b]);
-        ok = m < next.i[(c + 2) * cb * kBlock];
-      }
-      if (ok) chunk_blocks_ = cb;
-    }
-    stats_.pair_chunk_blocks = chunk_blocks_;
-  }
   pairs_ = std::move(next);
+  choose_pair_chunks();
 
   // 5. Wall candidates, with history carried over by feature; rows filled per thread in
   //    contiguous ranges and joined in order, as for the pairs.
@@ -411,6 +415,38 @@ void Simulation::rebuild() {
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
   for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_})
     v->resize(std::max(v->size(), nb), 0.0);
+}
+
+// Chunks of pairs (pair_pass()) run in parallel, by parity, when no particle is in two
+// chunks of the same parity. The particles of a chunk are in [i of its first pair, the
+// largest j of its pairs] (rows are in i order, j > i). The chunk is the fewest blocks
+// (1, 2, 4 .. kMaxChunkBlocks) for which that holds, for balance between the threads; it
+// depends on the list alone, not on the thread count.
+void Simulation::choose_pair_chunks() {
+  const std::size_t np = pairs_.size();
+  const std::size_t nblk = (np + kBlock - 1) / kBlock;
+  std::vector<std::uint32_t> blk_jmax(nblk, 0);
+  const std::int64_t nbi = static_cast<std::int64_t>(nblk);
+  const std::uint32_t* jj = pairs_.j.data();
+#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
+  for (std::int64_t b = 0; b < nbi; ++b) {
+    std::uint32_t m = 0;
+    const std::size_t q1 = std::min(np, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t q = static_cast<std::size_t>(b) * kBlock; q < q1; ++q) m = std::max(m, jj[q]);
+    blk_jmax[b] = m;
+  }
+  chunk_blocks_ = 0;  // none found: one thread
+  for (std::int64_t cb = 1; cb <= kMaxChunkBlocks && chunk_blocks_ == 0; cb *= 2) {
+    const std::size_t nchunk = (nblk + cb - 1) / cb;
+    bool ok = true;
+    for (std::size_t c = 0; ok && c + 2 < nchunk; ++c) {
+      std::uint32_t m = 0;
+      for (std::size_t b = c * cb; b < (c + 1) * cb; ++b) m = std::max(m, blk_jmax[b]);
+      ok = m < pairs_.i[(c + 2) * cb * kBlock];
+    }
+    if (ok) chunk_blocks_ = cb;
+  }
+  stats_.pair_chunk_blocks = chunk_blocks_;
 }
 
 void Simulation::ensure_pair_outputs() {

@@ -187,6 +187,8 @@ class Simulation {
   [[nodiscard]] std::size_t range_stride() const {
     return kRangeEnergies + 2 * static_cast<std::size_t>(w_.polyline_count());
   }
+  /// Picks chunk_blocks_ for the current pair list (pair_pass()).
+  void choose_pair_chunks();
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
@@ -229,6 +231,13 @@ class Simulation {
   double r_max_ = 0.0;
 
   PairList pairs_;
+  // Scratch of the list build (rebuild()), kept from build to build: no allocation and no
+  // page faults per build once the sizes settle.
+  std::vector<std::uint32_t> cell_of_, cell_start_, sorted_, old_index_;
+  std::vector<std::vector<std::uint32_t>> scan_;  ///< partners found per thread (but thread 0)
+  std::vector<std::uint32_t> spare_rows_;  ///< N+1: the previous build's row starts
+  std::vector<std::uint32_t> spare_u32_;   ///< a 4-byte per-pair array of the previous build
+  std::vector<double> spare_f64_;          ///< an 8-byte per-pair array of the previous build
   WallList wc_;
   BondList bonds_;
   std::vector<BondBreak> breaks_;

@@ -180,6 +180,7 @@ void Simulation::visit_state(StateVisitor& v) {
       throw std::runtime_error("state: particle arrays differ in length");
     if (w_.vx.size() != w_.polyline.size())
       throw std::runtime_error("state: the wall vertex count differs from the scene's");
+    choose_pair_chunks();  // of the restored list (the constructor chose them for its own)
   }
 }
 
