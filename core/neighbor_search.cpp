@@ -308,6 +308,9 @@ void Simulation::rebuild() {
         if (t > 0) next.j[q] = j;
         from[q] = had_lists ? old_pair(static_cast<std::uint32_t>(i), j) : kNoPair;
       }
+    // Not kept: it would stay on the peak (a share of the pairs, 4 bytes each); below the
+    // mmap threshold at these sizes, it comes back from the heap without page faults.
+    if (t > 0) std::vector<std::uint32_t>().swap(buf);
   }
   {
     const std::size_t np = next.row_start[n];
