@@ -1,5 +1,6 @@
 #include "core/particles.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <numbers>
 
@@ -51,6 +52,19 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
   for (std::int64_t k = 0; k < n; ++k) tmp[k] = v[order[k]];
   v.swap(tmp);
 }
+
+// The same through a scratch array that may be longer than v: copied back, not swapped, so
+// that v keeps its own capacity and the scratch its own.
+template <class T>
+void permute_via(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+  if (tmp.size() < v.size()) tmp.resize(v.size());
+  const std::int64_t n = static_cast<std::int64_t>(order.size());
+  T* __restrict t = tmp.data();
+  T* __restrict d = v.data();
+#pragma omp parallel for schedule(static) if (n >= 4096)
+  for (std::int64_t k = 0; k < n; ++k) t[k] = d[order[k]];
+  std::copy(t, t + n, d);
+}
 }  // namespace
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
@@ -66,6 +80,20 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   permute(material, order, tmp16);
   std::vector<std::uint32_t> tmp32;
   permute(id, order, tmp32);
+}
+
+void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+                        std::vector<std::uint32_t>& scratch32) {
+  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
+                  &inv_inertia})
+    permute_via(*v, order, scratch);
+  if (!fx_ext.empty()) {
+    permute_via(fx_ext, order, scratch);
+    permute_via(fy_ext, order, scratch);
+  }
+  std::vector<std::uint16_t> tmp16;  // 2 bytes per particle
+  permute(material, order, tmp16);
+  permute_via(id, order, scratch32);
 }
 
 }  // namespace runout::core

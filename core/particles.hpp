@@ -32,6 +32,10 @@ struct Particles {
 
   /// Applies a permutation: new index k holds what was at old index order[k].
   void reorder(const std::vector<std::uint32_t>& order);
+  /// The same through caller-kept scratch arrays (of any length; they keep their capacity,
+  /// and so do the particle arrays): no allocation.
+  void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+               std::vector<std::uint32_t>& scratch32);
 
   void reserve(std::size_t n);
 };
