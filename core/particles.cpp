@@ -69,17 +69,8 @@ void permute_via(std::vector<T>& v, const std::vector<std::uint32_t>& order, std
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
   std::vector<double> tmp;
-  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
-                  &inv_inertia})
-    permute(*v, order, tmp);
-  if (!fx_ext.empty()) {
-    permute(fx_ext, order, tmp);
-    permute(fy_ext, order, tmp);
-  }
-  std::vector<std::uint16_t> tmp16;
-  permute(material, order, tmp16);
   std::vector<std::uint32_t> tmp32;
-  permute(id, order, tmp32);
+  reorder(order, tmp, tmp32);
 }
 
 void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
