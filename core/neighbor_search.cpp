@@ -312,8 +312,8 @@ void Simulation::rebuild() {
     // mmap threshold at these sizes, it comes back from the heap without page faults.
     if (t > 0) std::vector<std::uint32_t>().swap(buf);
   }
+  const std::size_t np = next.row_start[n];
   {
-    const std::size_t np = next.row_start[n];
     const std::int64_t npi = static_cast<std::int64_t>(np);
     const bool par = npi >= s_.parallel_min;
     spare_rows_.swap(old.row_start);
@@ -339,7 +339,6 @@ void Simulation::rebuild() {
       for (std::uint32_t q = next.row_start[i]; q < next.row_start[i + 1]; ++q)
         next.i[q] = static_cast<std::uint32_t>(i);
   }
-  const std::size_t np = next.row_start[n];
   pairs_ = std::move(next);
   choose_pair_chunks();
 

@@ -44,19 +44,10 @@ void Particles::fix(std::size_t i) {
 }
 
 namespace {
+// Applies the permutation to v through a scratch array that may be longer than v: copied
+// back, not swapped, so that v keeps its own capacity and the scratch its own.
 template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
-  tmp.resize(v.size());
-  const std::int64_t n = static_cast<std::int64_t>(order.size());
-#pragma omp parallel for schedule(static) if (n >= 4096)
-  for (std::int64_t k = 0; k < n; ++k) tmp[k] = v[order[k]];
-  v.swap(tmp);
-}
-
-// The same through a scratch array that may be longer than v: copied back, not swapped, so
-// that v keeps its own capacity and the scratch its own.
-template <class T>
-void permute_via(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   if (tmp.size() < v.size()) tmp.resize(v.size());
   const std::int64_t n = static_cast<std::int64_t>(order.size());
   T* __restrict t = tmp.data();
@@ -77,14 +68,14 @@ void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<dou
                         std::vector<std::uint32_t>& scratch32) {
   for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
                   &inv_inertia})
-    permute_via(*v, order, scratch);
+    permute(*v, order, scratch);
   if (!fx_ext.empty()) {
-    permute_via(fx_ext, order, scratch);
-    permute_via(fy_ext, order, scratch);
+    permute(fx_ext, order, scratch);
+    permute(fy_ext, order, scratch);
   }
   std::vector<std::uint16_t> tmp16;  // 2 bytes per particle
   permute(material, order, tmp16);
-  permute_via(id, order, scratch32);
+  permute(id, order, scratch32);
 }
 
 }  // namespace runout::core
