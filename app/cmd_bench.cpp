@@ -94,6 +94,7 @@ int run_bench(const BenchOptions& o) {
   s.dt = 2.0e-4;
   s.skin = o.skin;
   s.track_energy = false;
+  s.time_phases = true;
   s.max_initial_overlap = 0.25;  // a slab settled under gravity by LAMMPS overlaps ~10 %
   const double th = o.theta_deg * std::numbers::pi / 180.0;
   s.gravity_x = 9.81 * std::sin(th);
@@ -121,6 +122,9 @@ int run_bench(const BenchOptions& o) {
       {"skin", s.skin},
       {"neighbor_rebuilds", sim.stats().rebuilds},
       {"pair_chunk_blocks", sim.stats().pair_chunk_blocks},
+      {"seconds_rebuild", sim.stats().seconds_rebuild},
+      {"seconds_drift", sim.stats().seconds_drift},
+      {"seconds_forces", sim.stats().seconds_forces},
       {"pairs_listed", sim.pairs().size()},
       {"contacts_end", sim.contact_count()},
   };

@@ -95,6 +95,10 @@ void Simulation::build_wall_grid() {
   wg_nx_ = static_cast<int>(g.nx);
   wg_ny_ = static_cast<int>(g.ny);
   // Register each segment, in pieces no longer than a cell, in every cell its reach touches.
+  // Pieces beyond the grid are skipped, not clamped into its border cells: a long wall
+  // (a runout floor, the benchmark's incline) would otherwise put hundreds of duplicate
+  // entries there to sort.
+  const double gx1 = g.x0 + static_cast<double>(g.nx) * g.h, gy1 = g.y0 + static_cast<double>(g.ny) * g.h;
   std::vector<std::pair<std::int64_t, std::int32_t>> entries;
   for (std::int32_t k = 0; k + 1 < static_cast<std::int32_t>(nv); ++k) {
     if (!w_.has_segment(k)) continue;
@@ -105,6 +109,9 @@ void Simulation::build_wall_grid() {
       const double t0 = static_cast<double>(s) / pieces, t1 = static_cast<double>(s + 1) / pieces;
       const double px0 = ax + t0 * (bx - ax), py0 = ay + t0 * (by - ay);
       const double px1 = ax + t1 * (bx - ax), py1 = ay + t1 * (by - ay);
+      if (std::max(px0, px1) + reach < g.x0 || std::min(px0, px1) - reach > gx1 ||
+          std::max(py0, py1) + reach < g.y0 || std::min(py0, py1) - reach > gy1)
+        continue;
       const auto cx0 = g.cx(std::min(px0, px1) - reach), cx1 = g.cx(std::max(px0, px1) + reach);
       const auto cy0 = g.cy(std::min(py0, py1) - reach), cy1 = g.cy(std::max(py0, py1) + reach);
       for (auto cy = cy0; cy <= cy1; ++cy)
@@ -128,11 +135,19 @@ void Simulation::rebuild() {
   // 1. Bin particles into cells of size >= 2 r_max + skin: every listed pair lies in
   //    neighbouring cells.
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-  for (std::size_t i = 0; i < n; ++i) {
-    xmin = std::min(xmin, p_.x[i]);
-    xmax = std::max(xmax, p_.x[i]);
-    ymin = std::min(ymin, p_.y[i]);
-    ymax = std::max(ymax, p_.y[i]);
+  {
+    // On the threads, each reading what it drifted (min and max are exact in any order).
+    const std::int64_t nn = static_cast<std::int64_t>(n);
+    const double* __restrict px = p_.x.data();
+    const double* __restrict py = p_.y.data();
+#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) \
+    if (nn >= s_.parallel_min)
+    for (std::int64_t i = 0; i < nn; ++i) {
+      xmin = std::min(xmin, px[i]);
+      xmax = std::max(xmax, px[i]);
+      ymin = std::min(ymin, py[i]);
+      ymax = std::max(ymax, py[i]);
+    }
   }
   if (n == 0) xmin = xmax = ymin = ymax = 0.0;
   const Grid g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_ + range_,
@@ -240,7 +255,48 @@ void Simulation::rebuild() {
   // than i's: only half of the 3x3 stencil needs scanning, and visiting the cells in index
   // order gives the partners in ascending order (no sort).
   const bool half_stencil = reorder;
+  // In cell order, those cells are the own cell and the next along its line (one range of
+  // indices: from i + 1 to the end of the next cell) and the three neighbours on the next
+  // line (one range). Each range is tested without branches: every candidate is written,
+  // and the end advances only past those within the cut-off.
+  const std::int64_t line = g.column_major() ? g.ny : g.nx;  // cells per line
+  const std::int64_t lines = g.column_major() ? g.nx : g.ny;
+  auto scan_row_sorted = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+    const double* __restrict px = p_.x.data();
+    const double* __restrict py = p_.y.data();
+    const double* __restrict pr = p_.radius.data();
+    const std::uint32_t* __restrict cs = cell_start.data();
+    const double xi = px[i], yi = py[i], ri = pr[i];
+    const std::int64_t own = cell_of[i];
+    const std::int64_t m = own % line, l = own / line;
+    const std::uint32_t a0 = static_cast<std::uint32_t>(i) + 1;
+    const std::uint32_t a1 = cs[own + (m + 1 < line ? 2 : 1)];
+    std::uint32_t b0 = 0, b1 = 0;
+    if (l + 1 < lines) {
+      b0 = cs[own + line - (m > 0 ? 1 : 0)];
+      b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
+    }
+    const std::size_t count = (a1 - a0) + (b1 - b0);
+    std::size_t k = out.size();
+    if (out.capacity() < k + count) out.reserve(2 * (k + count));
+    out.resize(k + count);  // trimmed below
+    std::uint32_t* __restrict o = out.data();
+    auto test = [&](std::uint32_t j0, std::uint32_t j1) {
+      for (std::uint32_t j = j0; j < j1; ++j) {
+        const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;  // as below
+        o[k] = j;
+        k += dx * dx + dy * dy < cut * cut ? 1 : 0;
+      }
+    };
+    test(a0, a1);
+    test(b0, b1);
+    out.resize(k);
+  };
   auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+    if (half_stencil) {
+      scan_row_sorted(i, out);
+      return;
+    }
     const std::size_t first = out.size();
     const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
     const std::int64_t own = cell_of[i];

@@ -45,16 +45,21 @@ void Particles::fix(std::size_t i) {
 
 namespace {
 // Applies the permutation to v through a scratch array that may be longer than v: copied
-// back, not swapped, so that v keeps its own capacity and the scratch its own.
+// back, not swapped, so that v keeps its own capacity and the scratch its own. Called by
+// every thread of a team (an orphaned loop): the gather, a barrier (v is read everywhere),
+// then each thread copies back the indices it gathered, so that each part of v ends in the
+// cache of the thread that the next passes give it (the same static split of [0, n)), not
+// all in the one that would copy alone. No barrier after the copy: the next gather into
+// the scratch writes, on each thread, only the indices this thread has just copied.
 template <class T>
-void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
-  if (tmp.size() < v.size()) tmp.resize(v.size());
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, T* __restrict t) {
   const std::int64_t n = static_cast<std::int64_t>(order.size());
-  T* __restrict t = tmp.data();
   T* __restrict d = v.data();
-#pragma omp parallel for schedule(static) if (n >= 4096)
-  for (std::int64_t k = 0; k < n; ++k) t[k] = d[order[k]];
-  std::copy(t, t + n, d);
+  const std::uint32_t* __restrict o = order.data();
+#pragma omp for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) t[k] = d[o[k]];
+#pragma omp for schedule(static) nowait
+  for (std::int64_t k = 0; k < n; ++k) d[k] = t[k];
 }
 }  // namespace
 
@@ -66,16 +71,23 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
 
 void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                         std::vector<std::uint32_t>& scratch32) {
-  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
-                  &inv_inertia})
-    permute(*v, order, scratch);
-  if (!fx_ext.empty()) {
-    permute(fx_ext, order, scratch);
-    permute(fy_ext, order, scratch);
+  const std::size_t n = order.size();
+  if (scratch.size() < n) scratch.resize(n);
+  if (scratch32.size() < n) scratch32.resize(n);
+  std::vector<std::uint16_t> tmp16(n);  // 2 bytes per particle
+  double* t = scratch.data();
+#pragma omp parallel if (n >= 4096)
+  {
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
+                    &inv_inertia})
+      permute(*v, order, t);
+    if (!fx_ext.empty()) {
+      permute(fx_ext, order, t);
+      permute(fy_ext, order, t);
+    }
+    permute(material, order, tmp16.data());
+    permute(id, order, scratch32.data());
   }
-  std::vector<std::uint16_t> tmp16;  // 2 bytes per particle
-  permute(material, order, tmp16);
-  permute(id, order, scratch32);
 }
 
 }  // namespace runout::core

@@ -320,12 +320,22 @@ void Simulation::evaluate_forces() {
 template <ContactLaw L, bool Rolling, bool E>
 void Simulation::step_impl() {
   if (!forces_ready_) evaluate_forces<L, Rolling, E>();
+  const bool timed = s_.time_phases;
+  const double t0 = timed ? omp_get_wtime() : 0.0;
   drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
-  if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) rebuild();
+  double t1 = timed ? omp_get_wtime() : 0.0;
+  stats_.seconds_drift += t1 - t0;
+  if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) {
+    rebuild();
+    const double t = timed ? omp_get_wtime() : 0.0;
+    stats_.seconds_rebuild += t - t1;
+    t1 = t;
+  }
   if (pore_) pore_pass();                    // F(t+dt): pore water, bonds,
   if (!bonds_.i.empty()) bond_pass();
   pair_pass<L, Rolling, E, true>();          // pairs and attraction, then the particle
                                              // pass with the second half kick (eq. 3)
+  if (timed) stats_.seconds_forces += omp_get_wtime() - t1;
   if (!bonds_.i.empty()) remove_failed_bonds();
   if (s_.sleep.enabled) sleep_update();
   time_ += dt_;
@@ -390,7 +400,30 @@ void Simulation::drift() {
   };
   double v2max = 0.0;
   const bool parallel = n >= s_.parallel_min;  // see for_each_index()
-  if (zero) {  // sleeping off: no disk is asleep
+  if (parallel && team_pair_pass() && chunk_count() >= 3) {
+    // Each thread the disks whose particle pass it did in the last step (team_share()),
+    // in blocks, with stealing (TeamQueue; the largest speed is the same in any order).
+    const int nt = omp_get_max_threads();
+    team_drift_.reset(nt);
+    drift_first_.resize(static_cast<std::size_t>(nt));
+    drift_end_.resize(static_cast<std::size_t>(nt));
+    for (int t = 0; t < nt; ++t) {
+      const TeamShare sh = team_share(t, nt);
+      drift_first_[t] = sh.i0;
+      drift_end_[t] = sh.i1;
+      team_drift_.set(t, 0, static_cast<std::uint32_t>((sh.i1 - sh.i0 + kBlock - 1) / kBlock));
+    }
+#pragma omp parallel num_threads(nt) reduction(max : v2max)
+    team_drift_.run(omp_get_thread_num(), [&](int s, std::uint32_t k) {
+      const auto i0 = static_cast<std::int64_t>(drift_first_[s] + k * kBlock);
+      const auto i1 = std::min(i0 + static_cast<std::int64_t>(kBlock), static_cast<std::int64_t>(drift_end_[s]));
+      if (zero) {
+        v2max = std::max(v2max, kick_drift_range(i0, i1));
+      } else {
+        for (std::int64_t i = i0; i < i1; ++i) v2max = std::max(v2max, kick_drift(i));
+      }
+    });
+  } else if (zero) {  // sleeping off: no disk is asleep
     const std::int64_t nb = (n + static_cast<std::int64_t>(kBlock) - 1) / static_cast<std::int64_t>(kBlock);
     if (parallel) {
 #pragma omp parallel for schedule(static) reduction(max : v2max)
@@ -604,7 +637,7 @@ void Simulation::pair_pass() {
     });
   forces_zeroed_ = false;
   const std::int64_t cb = std::max<std::int64_t>(chunk_blocks_, 1);
-  const std::int64_t nchunk = (nb + cb - 1) / cb;
+  const std::int64_t nchunk = chunk_count();
   auto chunk = [&](std::int64_t c) {
     alignas(64) double bfx[kBlock], bfy[kBlock], bmi[kBlock], bmj[kBlock];
     const std::int64_t b1 = std::min(nb, (c + 1) * cb);
@@ -647,7 +680,7 @@ void Simulation::pair_pass() {
     }
   };
   // Even chunks, then odd chunks (k-th chunk of a parity: 2k + parity).
-  const bool parallel = chunk_blocks_ > 0 && static_cast<std::int64_t>(np) >= s_.parallel_min;
+  const bool parallel = team_pair_pass();
   // The particle pass, fused: with chunks that keep the parities apart, the disks of range
   // c = [i of the first pair of chunk c, that of chunk c+1) are in chunks c-1 and c only
   // (chunk c-2 ends below them, chunk c+1 starts above). So once the even chunks are done,
@@ -655,11 +688,6 @@ void Simulation::pair_pass() {
   // their data are in cache. Per disk the work is that of particle_pass(); the sums go by
   // range, in range order.
   const bool fuse = chunk_blocks_ > 0 && nchunk >= 3;
-  auto range_start = [&](std::int64_t c) -> std::size_t {
-    if (c <= 0) return 0;
-    if (c >= nchunk) return n;
-    return ii_[static_cast<std::size_t>(c * cb) * kBlock];
-  };
   auto finish = [&](std::int64_t c) {
     particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), c);
   };
@@ -667,18 +695,75 @@ void Simulation::pair_pass() {
     particle_pass_begin();
     range_sums_.assign(static_cast<std::size_t>(nchunk) * range_stride(), 0.0);
   }
-  for (std::int64_t parity = 0; parity < 2; ++parity)
-    for_each_index((nchunk - parity + 1) / 2, parallel, [&](std::int64_t k) {
-      const std::int64_t c = 2 * k + parity;
-      chunk(c);
-      if (fuse && parity == 1) {
-        if (c == 1) finish(0);
-        finish(c);
-        if (c + 1 < nchunk) finish(c + 1);
-      }
-    });
+  auto run_chunk = [&](std::int64_t c) {
+    chunk(c);
+    if (fuse && (c & 1) == 1) {
+      if (c == 1) finish(0);
+      finish(c);
+      if (c + 1 < nchunk) finish(c + 1);
+    }
+  };
+  if (parallel) {
+    // One region: each thread its share of the even chunks, a barrier, then its share of
+    // the odd ones. A chunk writes only its own disks and sums, so which thread runs it
+    // does not change a bit. The shares are fixed (team_share()), and drift() gives each
+    // thread the disks it finishes here: a thread that took other chunks each step (a
+    // dynamic schedule) or another split of the disks in drift() would fetch them from the
+    // other core's cache (a guided schedule made 20k disks 30 % slower on 2 threads). A
+    // thread done with its share takes chunks left in the others' (TeamQueue): on a shared
+    // host, one that is preempted does not hold up the step.
+    const int nt = omp_get_max_threads();
+    team_even_.reset(nt);
+    team_odd_.reset(nt);
+    const auto nodd = static_cast<std::uint32_t>(nchunk / 2);  // odd chunk 2k+1 < nchunk
+    for (int t = 0; t < nt; ++t) {
+      const TeamShare sh = team_share(t, nt);
+      const auto k0 = static_cast<std::uint32_t>(sh.k0), k1 = static_cast<std::uint32_t>(sh.k1);
+      team_even_.set(t, k0, k1);
+      team_odd_.set(t, std::min(k0, nodd), std::min(k1, nodd));
+    }
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      team_even_.run(t, [&](int, std::uint32_t k) { run_chunk(2 * static_cast<std::int64_t>(k)); });
+#pragma omp barrier
+      team_odd_.run(t, [&](int, std::uint32_t k) { run_chunk(2 * static_cast<std::int64_t>(k) + 1); });
+    }
+  } else {
+    for (std::int64_t c = 0; c < nchunk; c += 2) run_chunk(c);
+    for (std::int64_t c = 1; c < nchunk; c += 2) run_chunk(c);
+  }
   if (fuse) particle_pass_end<E>(nchunk);
   else particle_pass<L, Rolling, E, Integrate>();
+}
+
+std::int64_t Simulation::chunk_count() const {
+  const std::int64_t nb = static_cast<std::int64_t>(block_count(pairs_.size()));
+  const std::int64_t cb = std::max<std::int64_t>(chunk_blocks_, 1);
+  return (nb + cb - 1) / cb;
+}
+
+std::size_t Simulation::range_start(std::int64_t c) const {
+  if (c <= 0) return 0;
+  if (c >= chunk_count()) return p_.size();
+  return pairs_.i[static_cast<std::size_t>(c * std::max<std::int64_t>(chunk_blocks_, 1)) * kBlock];
+}
+
+bool Simulation::team_pair_pass() const {
+  return chunk_blocks_ > 0 && static_cast<std::int64_t>(pairs_.size()) >= s_.parallel_min;
+}
+
+// Thread t takes the chunk pairs (2k, 2k+1) for k in [k0, k1), an equal number each. Odd
+// chunk c finishes ranges c and c+1 (and chunk 1 range 0), so its particles are the ranges
+// from 2 k0 + 1 (0 for the first thread) up to 2 k1.
+Simulation::TeamShare Simulation::team_share(int t, int nt) const {
+  const std::int64_t kk = (chunk_count() + 1) / 2;
+  TeamShare s;
+  s.k0 = kk * t / nt;
+  s.k1 = kk * (t + 1) / nt;
+  s.i0 = s.k0 == 0 ? 0 : range_start(2 * s.k0 + 1);
+  s.i1 = t + 1 == nt ? p_.size() : range_start(2 * s.k1 + 1);
+  return s;
 }
 
 // Contacts of disk i with its wall candidates (the segment interiors and end points of

@@ -13,6 +13,7 @@
 #include "core/particles.hpp"
 #include "core/state_visitor.hpp"
 #include "core/pore_water.hpp"
+#include "core/team_queue.hpp"
 #include "core/walls.hpp"
 
 namespace runout::core {
@@ -56,6 +57,9 @@ struct Settings {
   /// the thread count, so this changes only the speed.
   std::int64_t parallel_min = 4096;
   SleepOptions sleep;  ///< sleeping disks at rest (off by default)
+  /// Accumulate the wall-clock time of each phase of step() in stats() (four clock reads
+  /// per step: off by default, for small scenes whose step takes a microsecond).
+  bool time_phases = false;
 };
 
 /// Counters of the neighbour search, for diagnostics and benchmarks.
@@ -66,6 +70,13 @@ struct SearchStats {
   std::uint64_t woke = 0;         ///< disks woken (not counting wake_all())
   /// Pair blocks per chunk of the pair pass at the last build; 0 = it runs on one thread.
   std::int64_t pair_chunk_blocks = 0;
+  /// With Settings::time_phases, the wall-clock time in each phase of step() [s]
+  /// (omp_get_wtime): the neighbour-list builds, drift() (half kick and drift), and the
+  /// force passes (pore water, bonds, pairs, walls, the particle pass with the second half
+  /// kick). For benchmarks: not part of the state, so a restore does not bring them back.
+  double seconds_rebuild = 0.0;
+  double seconds_drift = 0.0;
+  double seconds_forces = 0.0;
 };
 
 class Simulation {
@@ -189,6 +200,20 @@ class Simulation {
   }
   /// Picks chunk_blocks_ for the current pair list (pair_pass()).
   void choose_pair_chunks();
+  /// Chunks of the pair pass for the current list (pair_pass()).
+  [[nodiscard]] std::int64_t chunk_count() const;
+  /// First particle of range c of the fused particle pass (pair_pass()).
+  [[nodiscard]] std::size_t range_start(std::int64_t c) const;
+  /// Whether the pair pass runs its chunks on the team, with the particle pass fused.
+  [[nodiscard]] bool team_pair_pass() const;
+  /// Thread t's share of the team pair pass: the chunks 2k and 2k+1 for k in [k0, k1), and
+  /// the particles [i0, i1) whose particle pass it does; drift() gives them to it too, so a
+  /// disk's data stay in one core's cache from step to step.
+  struct TeamShare {
+    std::int64_t k0 = 0, k1 = 0;
+    std::size_t i0 = 0, i1 = 0;
+  };
+  [[nodiscard]] TeamShare team_share(int t, int nt) const;
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
@@ -262,6 +287,10 @@ class Simulation {
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
+  // Shares of the team passes, with stealing (team_queue.hpp): the even and the odd chunks
+  // of the pair pass, and drift()'s blocks of disks (their first disks per share).
+  TeamQueue team_even_, team_odd_, team_drift_;
+  std::vector<std::size_t> drift_first_, drift_end_;
   std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]

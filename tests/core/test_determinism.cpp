@@ -63,10 +63,15 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
     const Final a = run_collapse(1, 1, law);
     const Final b = run_collapse(1, 1, law);
     const Final c = run_collapse(2, 1, law);
+    // More threads than this machine's 2 cores: preempted threads' chunks are taken over by
+    // the others (core/team_queue.hpp), in another order on another core.
+    const Final d = run_collapse(4, 1, law);
     EXPECT_EQ(a.x, b.x);
     EXPECT_EQ(a.y, b.y);
     EXPECT_EQ(a.x, c.x) << "result depends on the thread count";
     EXPECT_EQ(a.y, c.y);
+    EXPECT_EQ(a.x, d.x) << "result depends on who runs which chunk";
+    EXPECT_EQ(a.y, d.y);
   }
 }
 
@@ -105,6 +110,9 @@ TEST(Determinism, PairChunksGiveTheSameNumbersOnAnyThreadCount) {
   for (const bool scrambled : {false, true}) {
     const Final a = run_dense(1, scrambled);
     const Final c = run_dense(2, scrambled);
+    const Final d = run_dense(3, scrambled);  // oversubscribed: chunks change threads
+    EXPECT_EQ(a.x, d.x) << "3 threads (scrambled " << scrambled << ")";
+    EXPECT_EQ(a.y, d.y);
     if (scrambled) {
       // No parallel chunks: none found, or one chunk per parity.
       EXPECT_TRUE(c.chunk_blocks == 0 || c.pair_blocks <= 2 * static_cast<std::size_t>(c.chunk_blocks))
