@@ -257,68 +257,64 @@ void Simulation::rebuild() {
   const bool half_stencil = reorder;
   // In cell order, those cells are the own cell and the next along its line (one range of
   // indices: from i + 1 to the end of the next cell) and the three neighbours on the next
-  // line (one range). Each range is tested without branches: every candidate is written,
-  // and the end advances only past those within the cut-off.
+  // line (one range). Candidates are tested without branches: every one is written, and
+  // the count advances only past those within the cut-off.
   const std::int64_t line = g.column_major() ? g.ny : g.nx;  // cells per line
   const std::int64_t lines = g.column_major() ? g.nx : g.ny;
-  auto scan_row_sorted = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+  // Room for need partners in out (its size is the room; the count is the caller's).
+  auto room = [](std::vector<std::uint32_t>& out, std::size_t need) -> std::uint32_t* {
+    if (out.size() < need) out.resize(need <= out.capacity() ? out.capacity() : std::max(need, 2 * out.size()));
+    return out.data();
+  };
+  // Appends row i's partners to out from index k; returns the new count.
+  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t k) -> std::size_t {
     const double* __restrict px = p_.x.data();
     const double* __restrict py = p_.y.data();
     const double* __restrict pr = p_.radius.data();
     const std::uint32_t* __restrict cs = cell_start.data();
     const double xi = px[i], yi = py[i], ri = pr[i];
     const std::int64_t own = cell_of[i];
-    const std::int64_t m = own % line, l = own / line;
-    const std::uint32_t a0 = static_cast<std::uint32_t>(i) + 1;
-    const std::uint32_t a1 = cs[own + (m + 1 < line ? 2 : 1)];
-    std::uint32_t b0 = 0, b1 = 0;
-    if (l + 1 < lines) {
-      b0 = cs[own + line - (m > 0 ? 1 : 0)];
-      b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
-    }
-    const std::size_t count = (a1 - a0) + (b1 - b0);
-    std::size_t k = out.size();
-    if (out.capacity() < k + count) out.reserve(2 * (k + count));
-    out.resize(k + count);  // trimmed below
-    std::uint32_t* __restrict o = out.data();
-    auto test = [&](std::uint32_t j0, std::uint32_t j1) {
-      for (std::uint32_t j = j0; j < j1; ++j) {
-        const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;  // as below
+    if (half_stencil) {
+      const std::int64_t m = own % line, l = own / line;
+      const std::uint32_t a0 = static_cast<std::uint32_t>(i) + 1;
+      const std::uint32_t a1 = cs[own + (m + 1 < line ? 2 : 1)];
+      std::uint32_t b0 = 0, b1 = 0;
+      if (l + 1 < lines) {
+        b0 = cs[own + line - (m > 0 ? 1 : 0)];
+        b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
+      }
+      std::uint32_t* __restrict o = room(out, k + (a1 - a0) + (b1 - b0));
+      for (std::uint32_t j = a0; j < a1; ++j) {
+        const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
         o[k] = j;
         k += dx * dx + dy * dy < cut * cut ? 1 : 0;
       }
-    };
-    test(a0, a1);
-    test(b0, b1);
-    out.resize(k);
-  };
-  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& out) {
-    if (half_stencil) {
-      scan_row_sorted(i, out);
-      return;
+      for (std::uint32_t j = b0; j < b1; ++j) {
+        const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
+        o[k] = j;
+        k += dx * dx + dy * dy < cut * cut ? 1 : 0;
+      }
+      return k;
     }
-    const std::size_t first = out.size();
-    const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
-    const std::int64_t own = cell_of[i];
+    // Not in cell order: the 3x3 cells through `sorted`, then the row is sorted.
+    const std::size_t first = k;
     const std::int64_t cxi = g.col(own), cyi = g.row(own);
     const std::int64_t cx0 = std::max<std::int64_t>(cxi - 1, 0), cx1 = std::min(cxi + 1, g.nx - 1);
     const std::int64_t cy0 = std::max<std::int64_t>(cyi - 1, 0), cy1 = std::min(cyi + 1, g.ny - 1);
-    // Outer loop over the slower-varying cell coordinate: cells in ascending index order.
-    const bool cm = g.column_major();
-    for (std::int64_t u = cm ? cx0 : cy0; u <= (cm ? cx1 : cy1); ++u)
-      for (std::int64_t v = cm ? cy0 : cx0; v <= (cm ? cy1 : cx1); ++v) {
-        const std::int64_t c64 = cm ? g.index(u, v) : g.index(v, u);
-        if (half_stencil && c64 < own) continue;
-        const std::size_t c = static_cast<std::size_t>(c64);
-        for (std::uint32_t s = cell_start[c]; s < cell_start[c + 1]; ++s) {
-          const std::uint32_t j = half_stencil ? s : sorted[s];  // re-ordered: in cell order
-          if (j <= i) continue;
-          const double dx = p_.x[j] - xi, dy = p_.y[j] - yi;
-          const double cut = ri + p_.radius[j] + skin + range;
-          if (dx * dx + dy * dy < cut * cut) out.push_back(j);
+    const std::uint32_t* __restrict idx = sorted.data();
+    for (std::int64_t cy = cy0; cy <= cy1; ++cy)
+      for (std::int64_t cx = cx0; cx <= cx1; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(g.index(cx, cy));
+        std::uint32_t* __restrict o = room(out, k + (cs[c + 1] - cs[c]));
+        for (std::uint32_t s = cs[c]; s < cs[c + 1]; ++s) {
+          const std::uint32_t j = idx[s];
+          const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
+          o[k] = j;
+          k += j > i && dx * dx + dy * dy < cut * cut ? 1 : 0;
         }
       }
-    if (!half_stencil) std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    std::sort(out.data() + first, out.data() + k);
+    return k;
   };
   scan_.resize(static_cast<std::size_t>(nthreads));
   resize_reusing(next.row_start, n + 1);
@@ -340,11 +336,18 @@ void Simulation::rebuild() {
         buf.reserve(want + want / 50);
       }
     }
+    // The count and the row starts go through locals: the vectors' own fields (next.j's
+    // beside next.row_start's, scan_'s entries side by side) share cache lines across the
+    // threads, and writing a size per row made the cores pass those lines back and forth
+    // (the scan took as long on 2 threads as on 1).
+    std::uint32_t* __restrict rs = next.row_start.data();
+    std::size_t len = 0;
     for (std::size_t i = i0; i < i1; ++i) {
-      const std::size_t before = buf.size();
-      scan_row(i, buf);
-      next.row_start[i + 1] = static_cast<std::uint32_t>(buf.size() - before);
+      const std::size_t before = len;
+      len = scan_row(i, buf, len);
+      rs[i + 1] = static_cast<std::uint32_t>(len - before);
     }
+    buf.resize(len);
 #pragma omp barrier
 #pragma omp single
     {
