@@ -51,7 +51,8 @@ def run_runout(data_dir, n, law, steps, threads):
     d = json.loads(out)
     return {"seconds": d["seconds"], "psps": d["particle_steps_per_second"],
             "max_x_start": d["max_x_start"], "max_x_end": d["max_x_end"],
-            "peak_bytes": d["peak_memory_bytes"], "baseline_bytes": d["baseline_memory_bytes"]}
+            "peak_bytes": d["peak_memory_bytes"], "baseline_bytes": d["baseline_memory_bytes"],
+            "phases": {k: d[f"seconds_{k}"] for k in ("drift", "rebuild", "forces")}}
 
 
 def main():
@@ -84,14 +85,26 @@ def main():
     for n in a.sizes:
         for law in a.laws:
             case = {"particles": n, "law": law}
+            # Each rep runs the four jobs (runout and LAMMPS, 1 and 2 threads) back to back,
+            # so that they see the same machine state, in an order that rotates from rep to
+            # rep: on this shared host the first job of a round tends to run faster.
+            jobs = [("runout", 1), ("runout", 2), ("lammps", 1), ("lammps", 2)]
+            runs = {job: [] for job in jobs}
+            for rep in range(a.reps):
+                for tool, threads in jobs[rep % 4:] + jobs[:rep % 4]:
+                    run = run_runout if tool == "runout" else run_lammps
+                    runs[(tool, threads)].append(run(a.data, n, law, a.steps, threads))
+            for tool in ("runout", "lammps"):
+                # 1 -> 2 speed-up per rep (the two runs were minutes apart at most), median.
+                case[f"{tool}_speedup"] = statistics.median(
+                    r2["psps"] / r1["psps"] for r1, r2 in zip(runs[(tool, 1)], runs[(tool, 2)]))
             for threads in (1, 2):
-                ours, peer = [], []
-                for _ in range(a.reps):  # interleaved: both see the same machine state
-                    ours.append(run_runout(a.data, n, law, a.steps, threads))
-                    peer.append(run_lammps(a.data, n, law, a.steps, threads))
+                ours, peer = runs[("runout", threads)], runs[("lammps", threads)]
                 case[f"runout_psps_{threads}"] = statistics.median(r["psps"] for r in ours)
                 case[f"lammps_psps_{threads}"] = statistics.median(r["psps"] for r in peer)
                 case[f"runout_all_{threads}"] = [r["psps"] for r in ours]
+                case[f"runout_phase_seconds_{threads}"] = {  # medians [s]
+                    k: statistics.median(r["phases"][k] for r in ours) for k in ours[0]["phases"]}
                 case[f"lammps_all_{threads}"] = [r["psps"] for r in peer]
                 if threads == 1:
                     case["bytes_per_particle"] = statistics.median(
@@ -107,17 +120,19 @@ def main():
     a.out.write_text(json.dumps(results, indent=1))
 
     print(f"\n{results['date']}, {results['cpu']}, {results['nproc']} cores; "
-          f"medians of {a.reps} interleaved runs of {a.steps} steps; front after {a.front_steps} steps\n")
+          f"medians of {a.reps} interleaved runs of {a.steps} steps (1->2: median of the per-rep "
+          f"ratios); front after {a.front_steps} steps\n")
     print("| N | law | runout 1T | LAMMPS 1 rank | ratio | runout 2T | LAMMPS 2 ranks | ratio | "
-          "runout 1->2 | B/particle | front runout | front LAMMPS | diff |")
+          "runout 1->2 (LAMMPS) | B/particle | front runout | front LAMMPS | diff |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in results["cases"]:
         r1 = c["runout_psps_1"] / c["lammps_psps_1"]
         r2 = c["runout_psps_2"] / c["lammps_psps_2"]
-        sp = c["runout_psps_2"] / c["runout_psps_1"]
+        sp = c["runout_speedup"]
         df = (c["front_runout_m"] - c["front_lammps_m"]) / c["front_lammps_m"] * 100
         print(f"| {c['particles']} | {c['law']} | {c['runout_psps_1']:.3g} | {c['lammps_psps_1']:.3g} | "
-              f"{r1:.2f} | {c['runout_psps_2']:.3g} | {c['lammps_psps_2']:.3g} | {r2:.2f} | {sp:.2f} | "
+              f"{r1:.2f} | {c['runout_psps_2']:.3g} | {c['lammps_psps_2']:.3g} | {r2:.2f} | {sp:.2f} "
+              f"({c['lammps_speedup']:.2f}) | "
               f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
               f"{df:+.2f} % |")
 
