@@ -47,8 +47,6 @@ class TeamQueue {
       for (std::uint32_t k; take_back(s, k);) body(s, k);
     }
   }
-  [[nodiscard]] int size() const { return count_; }
-
  private:
   // [first, last) packed in one word, so that a take from either end is one compare-and-swap.
   struct alignas(64) Share {

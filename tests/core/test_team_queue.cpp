@@ -19,6 +19,7 @@ namespace {
 struct Ran {
   std::vector<int> count, share, thread;
   bool stolen = false;
+  int team = 0;  // threads the region got
 };
 Ran run_items(int nt, std::uint32_t n, bool hold_share_0) {
   TeamQueue q;
@@ -33,6 +34,8 @@ Ran run_items(int nt, std::uint32_t n, bool hold_share_0) {
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
+#pragma omp single nowait
+    r.team = omp_get_num_threads();
     q.run(t, [&](int s, std::uint32_t k) {
       count[k].fetch_add(1);
       r.share[k] = s;
@@ -70,6 +73,7 @@ TEST(TeamQueue, EveryItemRunsOnce) {
 // and still every item runs once.
 TEST(TeamQueue, AHeldUpThreadsShareIsTakenOver) {
   const Ran r = run_items(2, 200, true);
+  if (r.team < 2) GTEST_SKIP() << "the OpenMP runtime gave one thread";
   ASSERT_TRUE(r.stolen) << "share 0 was not taken over within 10 s";
   int by_other = 0;
   for (std::uint32_t k = 0; k < 200; ++k) {
