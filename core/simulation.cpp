@@ -405,18 +405,15 @@ void Simulation::drift() {
     // in blocks, with stealing (TeamQueue; the largest speed is the same in any order).
     const int nt = omp_get_max_threads();
     team_drift_.reset(nt);
-    drift_first_.resize(static_cast<std::size_t>(nt));
-    drift_end_.resize(static_cast<std::size_t>(nt));
     for (int t = 0; t < nt; ++t) {
       const TeamShare sh = team_share(t, nt);
-      drift_first_[t] = sh.i0;
-      drift_end_[t] = sh.i1;
       team_drift_.set(t, 0, static_cast<std::uint32_t>((sh.i1 - sh.i0 + kBlock - 1) / kBlock));
     }
 #pragma omp parallel num_threads(nt) reduction(max : v2max)
     team_drift_.run(omp_get_thread_num(), [&](int s, std::uint32_t k) {
-      const auto i0 = static_cast<std::int64_t>(drift_first_[s] + k * kBlock);
-      const auto i1 = std::min(i0 + static_cast<std::int64_t>(kBlock), static_cast<std::int64_t>(drift_end_[s]));
+      const TeamShare sh = team_share(s, nt);  // block k of share s
+      const auto i0 = static_cast<std::int64_t>(sh.i0 + k * kBlock);
+      const auto i1 = std::min(i0 + static_cast<std::int64_t>(kBlock), static_cast<std::int64_t>(sh.i1));
       if (zero) {
         v2max = std::max(v2max, kick_drift_range(i0, i1));
       } else {

@@ -288,9 +288,8 @@ class Simulation {
   // the totals do not depend on the thread count.
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
   // Shares of the team passes, with stealing (team_queue.hpp): the even and the odd chunks
-  // of the pair pass, and drift()'s blocks of disks (their first disks per share).
+  // of the pair pass, and drift()'s blocks of disks.
   TeamQueue team_even_, team_odd_, team_drift_;
-  std::vector<std::size_t> drift_first_, drift_end_;
   std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]

@@ -41,10 +41,10 @@ class TeamQueue {
   template <class F>
   void run(int own, F&& body) {
     if (own < count_)
-      for (std::uint32_t k; take_front(own, k);) body(own, k);
+      for (std::uint32_t k; take<false>(own, k);) body(own, k);
     for (int d = 1; d < count_; ++d) {
       const int s = (own + d) % count_;
-      for (std::uint32_t k; take_back(s, k);) body(s, k);
+      for (std::uint32_t k; take<true>(s, k);) body(s, k);
     }
   }
  private:
@@ -55,26 +55,17 @@ class TeamQueue {
   static std::uint64_t pack(std::uint32_t first, std::uint32_t last) {
     return static_cast<std::uint64_t>(first) | (static_cast<std::uint64_t>(last) << 32);
   }
-  bool take_front(int s, std::uint32_t& k) {
+  // Takes the first item of share s (or its last, FromBack) into k; false when it is empty.
+  template <bool FromBack>
+  bool take(int s, std::uint32_t& k) {
     std::atomic<std::uint64_t>& a = shares_[s].range;
     std::uint64_t r = a.load(std::memory_order_relaxed);
     for (;;) {
       const auto first = static_cast<std::uint32_t>(r), last = static_cast<std::uint32_t>(r >> 32);
       if (first >= last) return false;
-      if (a.compare_exchange_weak(r, pack(first + 1, last), std::memory_order_acq_rel)) {
-        k = first;
-        return true;
-      }
-    }
-  }
-  bool take_back(int s, std::uint32_t& k) {
-    std::atomic<std::uint64_t>& a = shares_[s].range;
-    std::uint64_t r = a.load(std::memory_order_relaxed);
-    for (;;) {
-      const auto first = static_cast<std::uint32_t>(r), last = static_cast<std::uint32_t>(r >> 32);
-      if (first >= last) return false;
-      if (a.compare_exchange_weak(r, pack(first, last - 1), std::memory_order_acq_rel)) {
-        k = last - 1;
+      const std::uint64_t left = FromBack ? pack(first, last - 1) : pack(first + 1, last);
+      if (a.compare_exchange_weak(r, left, std::memory_order_acq_rel)) {
+        k = FromBack ? last - 1 : first;
         return true;
       }
     }
