@@ -62,12 +62,24 @@ void resize_reusing(std::vector<T>& v, std::size_t n) {
 
 }  // namespace
 
-void Simulation::build_wall_grid() {
+void Simulation::build_wall_grid(double pxmin, double pxmax, double pymin, double pymax) {
+  // Kept while the walls stand still and the particle centres stay in the box it serves:
+  // a particle finds its candidates in any grid that covers it, and the exact distance
+  // test then picks the same features, so the lists do not depend on when it was made.
+  if (wg_current_ && pxmin >= wg_serve_[0] && pxmax <= wg_serve_[1] && pymin >= wg_serve_[2] &&
+      pymax <= wg_serve_[3])
+    return;
+  wg_current_ = false;
   wg_start_.assign(1, 0);
   wg_seg_.clear();
   wg_nx_ = wg_ny_ = 0;
   const std::size_t nv = w_.vertex_count();
-  if (nv == 0) return;
+  if (nv == 0 || p_.size() == 0) return;
+  // The box served: the particles' with a margin of 16 skins. The box grows by at most
+  // about half a skin per build (the rebuild criterion), so the grid lasts ~30 builds.
+  const double margin = 16.0 * skin_;
+  wg_serve_ = {pxmin - margin, pxmax + margin, pymin - margin, pymax + margin};
+  wg_current_ = true;
   const double reach = r_max_ + skin_;  // a segment is a candidate within this distance
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
   double xmax = -xmin, ymax = -xmin;
@@ -77,16 +89,12 @@ void Simulation::build_wall_grid() {
     ymin = std::min(ymin, w_.vy[k]);
     ymax = std::max(ymax, w_.vy[k]);
   }
-  // Only the region the particles occupy needs candidates: clip the grid to it.
-  if (p_.size() > 0) {
-    const auto [pxmin, pxmax] = std::minmax_element(p_.x.begin(), p_.x.end());
-    const auto [pymin, pymax] = std::minmax_element(p_.y.begin(), p_.y.end());
-    xmin = std::max(xmin, *pxmin - reach);
-    xmax = std::min(xmax, *pxmax + reach);
-    ymin = std::max(ymin, *pymin - reach);
-    ymax = std::min(ymax, *pymax + reach);
-  }
-  if (xmin > xmax || ymin > ymax) return;  // no wall near any particle
+  // Only the region served needs candidates: clip the grid to it.
+  xmin = std::max(xmin, wg_serve_[0] - reach);
+  xmax = std::min(xmax, wg_serve_[1] + reach);
+  ymin = std::max(ymin, wg_serve_[2] - reach);
+  ymax = std::min(ymax, wg_serve_[3] + reach);
+  if (xmin > xmax || ymin > ymax) return;  // no wall near the box served
   const Grid g = make_grid(xmin - reach, xmax + reach, ymin - reach, ymax + reach,
                            2.0 * reach, std::max<std::size_t>(p_.size(), 1 << 12));
   wg_x0_ = g.x0;
@@ -166,7 +174,8 @@ void Simulation::rebuild() {
   for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
   // Counting sort: cell_start[c] advances to the end of cell c as it fills, then the
-  // starts are shifted back in place.
+  // starts are shifted back in place. (On one thread: split between two, with counts per
+  // thread, it took 0.37 ms per build against 0.10 ms, 20k disks.)
   resize_reusing(sorted, n);
   for (std::size_t i = 0; i < n; ++i) sorted[cell_start[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   for (std::size_t c = ncell; c > 0; --c) cell_start[c] = cell_start[c - 1];
@@ -403,7 +412,7 @@ void Simulation::rebuild() {
 
   // 5. Wall candidates, with history carried over by feature; rows filled per thread in
   //    contiguous ranges and joined in order, as for the pairs.
-  build_wall_grid();
+  build_wall_grid(xmin, xmax, ymin, ymax);
   WallList wnext;
   wnext.start.assign(n + 1, 0);
   const bool had_walls = wc_.start.size() == n + 1;

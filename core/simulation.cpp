@@ -443,6 +443,7 @@ void Simulation::drift() {
     const double ux = w_.velocity_x[k], uy = w_.velocity_y[k];
     if (ux == 0.0 && uy == 0.0) continue;
     w_.translate(k, ux * dt, uy * dt);
+    wg_current_ = false;
     wall_step = std::max(wall_step, std::hypot(ux, uy) * dt);
   }
   wall_shift_ += wall_step;

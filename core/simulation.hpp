@@ -3,6 +3,7 @@
 // Velocity Verlet as the paper's eqs. 1-3 (half kick, drift, new forces, half kick), the
 // same for rotation. Contact forces come from the law and parts the scene enables; the
 // kernel is compiled once per combination, so a part that is off costs nothing.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -175,7 +176,7 @@ class Simulation {
   void visit_state(StateVisitor& v);
 
   /// Marks the contact store stale (call after moving particles or changing radii by hand).
-  void invalidate() { needs_rebuild_ = true; forces_ready_ = false; wake_all(); }
+  void invalidate() { needs_rebuild_ = true; wg_current_ = false; forces_ready_ = false; wake_all(); }
 
  private:
   template <class F>
@@ -231,7 +232,8 @@ class Simulation {
   void remove_failed_bonds();
   void build_bond_index();
   void rebuild();
-  void build_wall_grid();
+  /// The wall grid for particle centres in [pxmin, pxmax] x [pymin, pymax] [m].
+  void build_wall_grid(double pxmin, double pxmax, double pymin, double pymax);
   void sleep_update();
   void sleep_flags();
   void wake(std::size_t i);
@@ -283,6 +285,10 @@ class Simulation {
   int wg_nx_ = 0, wg_ny_ = 0;
   std::vector<std::uint32_t> wg_start_;
   std::vector<std::int32_t> wg_seg_;
+  /// The grid holds the current walls' candidates for centres in wg_serve_ (x0, x1, y0, y1)
+  /// [m]; cleared when a wall moves, on invalidate() and when a state is loaded.
+  bool wg_current_ = false;
+  std::array<double, 4> wg_serve_{};
 
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.

@@ -181,6 +181,7 @@ void Simulation::visit_state(StateVisitor& v) {
     if (w_.vx.size() != w_.polyline.size())
       throw std::runtime_error("state: the wall vertex count differs from the scene's");
     choose_pair_chunks();  // of the restored list (the constructor chose them for its own)
+    wg_current_ = false;   // the box it serves is not stored: the next build makes a grid
   }
 }
 

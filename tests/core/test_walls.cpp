@@ -85,3 +85,37 @@ TEST(Walls, RestsInConcaveCorner) {
   w.add_polyline({-3.0, 0.0, 3.0}, {3.0, 0.0, 3.0});  // 90 degree V
   EXPECT_NEAR(settled_weight_ratio(w, 0.0, 0.8), 1.0, 1e-6);
 }
+
+// The wall grid is kept from build to build while the walls stand still and the disks stay
+// in the box it serves (16 skins beyond them), then made anew. A frictionless disk sliding
+// at 5 m/s along a 200 m floor leaves that box many times over (the skin is 0.1 m: the
+// box's margin is 1.6 m, and the disk slides 25 m). At static overlap and with no friction
+// the floor carries exactly its weight: a step where the grid missed the floor would show a
+// wall force of zero, so every step must see the weight within 1e-6 (round-off of the
+// overlap), and the speed must stay 5 m/s within 1e-9 (nothing but the floor acts on it).
+TEST(Walls, KeptWallGridFollowsADiskFarAcrossIt) {
+  const double r = 0.5, rho = 2000.0, g = 9.81, v0 = 5.0;
+  Walls w;
+  w.add_polyline({-10.0, 0.0, 190.0}, {0.0, 0.0, 0.0});
+  Particles p;
+  const double m = disk_mass(rho, r);
+  const Material mat = linear_material(1e7, 0.0, 0.0);
+  p.add(0.0, r - m * g / (2.0 * mat.emod), r, rho);  // static overlap, kn = 2 E* on a wall
+  p.vx[0] = v0;
+  Settings s;
+  s.dt_safety = 0.2;
+  Simulation sim(p, w, table_of(mat), s);
+  const double weight = m * g;
+  std::uint64_t steps = 0;
+  while (sim.particles().x[0] < 25.0) {
+    sim.step();
+    ++steps;
+    ASSERT_NEAR(wall_force_magnitude(sim, 0), weight, 1e-6 * weight) << "at x = " << sim.particles().x[0];
+    ASSERT_LT(sim.time(), 10.0);
+  }
+  EXPECT_NEAR(sim.particles().vx[0], v0, 1e-9);
+  // The lists are rebuilt each time the disk has moved half a skin (0.05 m): ~500 times in
+  // 25 m, so the grid's box (1.6 m beyond the disk) was left ~15 times.
+  EXPECT_GE(sim.stats().rebuilds, 400u);
+  EXPECT_GT(steps, sim.stats().rebuilds);
+}
