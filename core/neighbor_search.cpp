@@ -376,9 +376,9 @@ void Simulation::rebuild() {
         if (t > 0) next.j[q] = j;
         from[q] = had_lists ? old_pair(static_cast<std::uint32_t>(i), j) : kNoPair;
       }
-    // Not kept: it would stay on the peak (a share of the pairs, 4 bytes each); below the
-    // mmap threshold at these sizes, it comes back from the heap without page faults.
-    if (t > 0) std::vector<std::uint32_t>().swap(buf);
+    // Kept for the next build (its share of the pairs, 4 bytes each, on the peak): freed,
+    // it came back with fresh pages that the thread faulted in and zeroed at each build,
+    // and its scan took twice thread 0's (80k disks, 2.0-2.6 ms against 0.9-1.3 ms).
   }
   const std::size_t np = next.row_start[n];
   {
@@ -413,19 +413,33 @@ void Simulation::rebuild() {
   // 5. Wall candidates, with history carried over by feature; rows filled per thread in
   //    contiguous ranges and joined in order, as for the pairs.
   build_wall_grid(xmin, xmax, ymin, ymax);
-  WallList wnext;
+  //    The new list goes into the one before last (wc_spare_), thread 0's rows straight
+  //    into it and each other thread's into its own part (wall_parts_): all keep their
+  //    capacity from build to build. Made afresh at each build, joined on one thread, they
+  //    took ~1.4 ms of a build of 80k disks.
+  WallList& wnext = wc_spare_;
   wnext.start.assign(n + 1, 0);
+  wnext.feature.clear();
+  wnext.hist_t.clear();
+  wnext.hist_r.clear();
+  wnext.touching.clear();
   const bool had_walls = wc_.start.size() == n + 1;
   if (wg_nx_ > 0) {
     const Grid wg{wg_x0_, wg_y0_, wg_h_, wg_nx_, wg_ny_};
-    std::vector<WallList> part(nthreads);
+    wall_parts_.resize(static_cast<std::size_t>(nthreads));
 #pragma omp parallel num_threads(nthreads)
     {
       const int t = omp_get_thread_num();
       const int nt = omp_get_num_threads();
       const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
       const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
-      WallList& out = part[t];
+      WallList& out = t == 0 ? wnext : wall_parts_[t];
+      if (t > 0) {
+        out.feature.clear();
+        out.hist_t.clear();
+        out.hist_r.clear();
+        out.touching.clear();
+      }
       std::vector<std::int32_t> feats;
       for (std::size_t i = i0; i < i1; ++i) {
         const double xi = p_.x[i], yi = p_.y[i];
@@ -467,16 +481,27 @@ void Simulation::rebuild() {
           out.touching.push_back(touching);
         }
       }
-    }
-    std::partial_sum(wnext.start.begin(), wnext.start.end(), wnext.start.begin());
-    for (const WallList& w : part) {
-      wnext.feature.insert(wnext.feature.end(), w.feature.begin(), w.feature.end());
-      wnext.hist_t.insert(wnext.hist_t.end(), w.hist_t.begin(), w.hist_t.end());
-      wnext.hist_r.insert(wnext.hist_r.end(), w.hist_r.begin(), w.hist_r.end());
-      wnext.touching.insert(wnext.touching.end(), w.touching.begin(), w.touching.end());
+#pragma omp barrier
+#pragma omp single
+      {
+        std::partial_sum(wnext.start.begin(), wnext.start.end(), wnext.start.begin());
+        const std::size_t nw = wnext.start[n];
+        wnext.feature.resize(nw);
+        wnext.hist_t.resize(nw);
+        if (rolling_) wnext.hist_r.resize(nw);
+        wnext.touching.resize(nw);
+      }
+      // The other threads' rows into place, after thread 0's.
+      if (t > 0) {
+        const std::size_t o = wnext.start[i0];
+        std::copy(out.feature.begin(), out.feature.end(), wnext.feature.begin() + o);
+        std::copy(out.hist_t.begin(), out.hist_t.end(), wnext.hist_t.begin() + o);
+        std::copy(out.hist_r.begin(), out.hist_r.end(), wnext.hist_r.begin() + o);
+        std::copy(out.touching.begin(), out.touching.end(), wnext.touching.begin() + o);
+      }
     }
   }
-  wc_ = std::move(wnext);
+  std::swap(wc_, wc_spare_);  // the old list becomes the spare
 
   max_disp_ = 0.0;
   wall_shift_ = 0.0;

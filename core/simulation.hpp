@@ -266,6 +266,10 @@ class Simulation {
   std::vector<std::uint32_t> spare_u32_;   ///< a 4-byte per-pair array of the previous build
   std::vector<double> spare_f64_;          ///< an 8-byte per-pair array of the previous build
   WallList wc_;
+  /// Scratch of the wall-list build, kept for their capacity: the list before last, and
+  /// each thread's rows.
+  WallList wc_spare_;
+  std::vector<WallList> wall_parts_;
   BondList bonds_;
   std::vector<BondBreak> breaks_;
   double wall_shift_ = 0.0;         ///< largest wall displacement since the last build [m]
