@@ -27,6 +27,13 @@ struct WallList {
   std::vector<double> hist_r;            ///< W: rolling moment; empty without rolling resistance
   std::vector<std::uint8_t> touching;    ///< W: in contact at the last evaluation
   [[nodiscard]] std::size_t size() const { return feature.size(); }
+  /// Empties the per-candidate arrays, keeping their capacity (start is the caller's).
+  void clear_candidates() {
+    feature.clear();
+    hist_t.clear();
+    hist_r.clear();
+    touching.clear();
+  }
 };
 
 /// Parallel bonds: persistent, independent of the neighbour list (a bond holds until it

@@ -419,10 +419,7 @@ void Simulation::rebuild() {
   //    took ~1.4 ms of a build of 80k disks.
   WallList& wnext = wc_spare_;
   wnext.start.assign(n + 1, 0);
-  wnext.feature.clear();
-  wnext.hist_t.clear();
-  wnext.hist_r.clear();
-  wnext.touching.clear();
+  wnext.clear_candidates();
   const bool had_walls = wc_.start.size() == n + 1;
   if (wg_nx_ > 0) {
     const Grid wg{wg_x0_, wg_y0_, wg_h_, wg_nx_, wg_ny_};
@@ -434,12 +431,7 @@ void Simulation::rebuild() {
       const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
       const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
       WallList& out = t == 0 ? wnext : wall_parts_[t];
-      if (t > 0) {
-        out.feature.clear();
-        out.hist_t.clear();
-        out.hist_r.clear();
-        out.touching.clear();
-      }
+      if (t > 0) out.clear_candidates();
       std::vector<std::int32_t> feats;
       for (std::size_t i = i0; i < i1; ++i) {
         const double xi = p_.x[i], yi = p_.y[i];
