@@ -11,6 +11,7 @@
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
+#include "app/io/plot.hpp"
 
 namespace runout::maps {
 
@@ -23,9 +24,10 @@ struct CairoDeleter {
 using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
-struct Rgb {
-  double r, g, b;
-};
+using io::plot::fmt;  // the shared Cairo helpers (app/io/plot.hpp)
+using io::plot::nice_step;
+using io::plot::Rgb;
+using io::plot::text;
 
 // Okabe-Ito colours (distinguishable with the common colour-vision deficiencies).
 constexpr Rgb kTpColour{0.000, 0.620, 0.451};   // bluish green
@@ -34,30 +36,6 @@ constexpr Rgb kFnColour{0.000, 0.447, 0.698};   // blue
 constexpr Rgb kTnColour{0.85, 0.85, 0.85};
 constexpr Rgb kOutColour{0.97, 0.97, 0.97};
 constexpr Rgb kNaColour{0.55, 0.55, 0.55};  // mid grey: stands out from 'neither'
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double ax = 0.0,
-          bool bold = false) {
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - ax * e.x_advance, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-double nice_step(double range, double target_ticks) {
-  const double raw = range / std::max(target_ticks, 1.0);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-}
 
 Surface make_surface(const std::filesystem::path& path, int w, int h) {
   Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));

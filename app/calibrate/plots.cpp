@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,14 +11,19 @@
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
+#include "app/io/plot.hpp"
 
 namespace runout::calibrate {
 
 namespace {
 
-struct Rgb {
-  double r, g, b;
-};
+// The shared Cairo helpers (app/io/plot.hpp); the frame and axes here carry a title.
+using io::plot::colour;
+using io::plot::fmt;
+using io::plot::nice_step;
+using io::plot::Rgb;
+using io::plot::text;
+using io::plot::tick_label;
 
 // Okabe-Ito colours, as app/io/section_png.cpp (distinguishable with colour-vision deficiencies).
 Rgb test_colour(std::size_t k) {
@@ -37,39 +43,6 @@ struct CairoDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
-
-void colour(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double ax = 0.0,
-          bool bold = false) {
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - ax * e.x_advance, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-double nice_step(double range, double target_ticks) {
-  const double raw = range / std::max(target_ticks, 1.0);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-}
-
-std::string tick_label(double v, double step) {
-  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < 0.5 * step * 1e-6 ? 0.0 : v);
-  return buf;
-}
-
-std::string num(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 void axes(cairo_t* cr, const Frame& f, const std::string& xlabel, const std::string& ylabel,
           const std::string& title) {
@@ -123,16 +96,40 @@ void curve(cairo_t* cr, const Frame& f, const std::vector<CurvePoint>& c, F&& y,
   cairo_restore(cr);
 }
 
-void legend(cairo_t* cr, const Frame& f, const std::vector<BiaxialResult>& tests, bool top_left) {
-  double y = top_left ? f.py0 + 18 : f.py0 + f.ph - 12 - 16.0 * static_cast<double>(tests.size() - 1);
-  for (std::size_t k = 0; k < tests.size(); ++k, y += 16) {
+std::string legend_label(const BiaxialResult& t) {
+  return "\u03c3\u2083 = " + fmt("%.0f", t.sigma3_target_pa / 1e3) + " kPa";
+}
+
+// The legend in the corner of the frame where its box covers the fewest points of the
+// curves (y of a curve point: y_of), the top left on a tie.
+template <class F>
+void legend(cairo_t* cr, const Frame& f, const std::vector<BiaxialResult>& tests, F&& y_of) {
+  constexpr double kFont = 11, kRow = 16, kPad = 10, kSwatch = 26;
+  double wtext = 0.0;
+  for (const auto& t : tests) wtext = std::max(wtext, io::plot::text_width(cr, legend_label(t), kFont));
+  const double w = kPad + kSwatch + wtext + kPad, h = kRow * static_cast<double>(tests.size()) + 8;
+  std::array<int, 4> covered{};  // top left, top right, bottom left, bottom right
+  for (const auto& t : tests)
+    for (const auto& c : t.curve) {
+      const double px = f.X(100.0 * c.axial_strain), py = f.Y(y_of(c));
+      const bool left = px < f.px0 + w, right = px > f.px0 + f.pw - w;
+      const bool top = py < f.py0 + h, bottom = py > f.py0 + f.ph - h;
+      covered[0] += left && top;
+      covered[1] += right && top;
+      covered[2] += left && bottom;
+      covered[3] += right && bottom;
+    }
+  const auto corner = std::min_element(covered.begin(), covered.end()) - covered.begin();
+  const double x = corner % 2 == 0 ? f.px0 + kPad : f.px0 + f.pw - w + kPad;
+  double y = corner < 2 ? f.py0 + 18 : f.py0 + f.ph - 12 - kRow * static_cast<double>(tests.size() - 1);
+  for (std::size_t k = 0; k < tests.size(); ++k, y += kRow) {
     colour(cr, test_colour(k));
     cairo_set_line_width(cr, 2.0);
-    cairo_move_to(cr, f.px0 + 10, y - 4);
-    cairo_line_to(cr, f.px0 + 30, y - 4);
+    cairo_move_to(cr, x, y - 4);
+    cairo_line_to(cr, x + 20, y - 4);
     cairo_stroke(cr);
     colour(cr, {0.15, 0.15, 0.15});
-    text(cr, f.px0 + 36, y, "\u03c3\u2083 = " + num("%.0f", tests[k].sigma3_target_pa / 1e3) + " kPa", 11);
+    text(cr, x + kSwatch, y, legend_label(tests[k]), kFont);
   }
 }
 
@@ -176,7 +173,7 @@ void write_calibration_png(const std::filesystem::path& path, const std::string&
               2 * std::numbers::pi);
     cairo_fill(cr);
   }
-  legend(cr, a, tests, false);
+  legend(cr, a, tests, [](const CurvePoint& c) { return c.q_pa / 1e3; });
 
   // (b) volumetric strain vs axial strain (compression positive, dilation negative).
   const double pad = 0.08 * (vmax - vmin);
@@ -185,7 +182,7 @@ void write_calibration_png(const std::filesystem::path& path, const std::string&
   for (std::size_t k = 0; k < tests.size(); ++k)
     curve(cr, b, tests[k].curve, [](const CurvePoint& c) { return 100.0 * c.volumetric_strain; },
           test_colour(k));
-  legend(cr, b, tests, true);
+  legend(cr, b, tests, [](const CurvePoint& c) { return 100.0 * c.volumetric_strain; });
 
   // (c) Mohr circles at the peaks, the fitted envelope and the target one; equal scales.
   const double xr = std::max(1.05 * smax, 1.0);
@@ -221,13 +218,13 @@ void write_calibration_png(const std::filesystem::path& path, const std::string&
   colour(cr, {0.1, 0.1, 0.1});
   const std::string fitted =
       fit.c_pa && fit.phi_deg
-          ? "fit: c = " + num("%.1f", *fit.c_pa / 1e3) + " kPa, \u03c6 = " + num("%.1f", *fit.phi_deg) + "\u00b0"
+          ? "fit: c = " + fmt("%.1f", *fit.c_pa / 1e3) + " kPa, \u03c6 = " + fmt("%.1f", *fit.phi_deg) + "\u00b0"
           : "fit: c and \u03c6 not separable";
   text(cr, c.px0 + 10, c.py0 + 20, fitted, 11);
   colour(cr, {0.45, 0.45, 0.45});
   text(cr, c.px0 + 10, c.py0 + 36,
-       "target (dashed): c = " + num("%.1f", target.c_pa / 1e3) + " kPa, \u03c6 = " +
-           num("%.1f", target.phi_deg) + "\u00b0", 11);
+       "target (dashed): c = " + fmt("%.1f", target.c_pa / 1e3) + " kPa, \u03c6 = " +
+           fmt("%.1f", target.phi_deg) + "\u00b0", 11);
 
   cairo_surface_flush(surface.get());
   io::write_via_temporary(path, [&](const std::string& tmp) {
