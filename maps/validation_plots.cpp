@@ -114,18 +114,36 @@ void write_depth_scatter_png(const std::filesystem::path& path, const Validation
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
   text(cr, X(0.92 * vmax), Y(0.92 * vmax) - 8, "1:1", 11, 1.0);
-  // Legend.
+  // Legend, in the bottom right or the top left (off the 1:1 line), whichever covers fewer
+  // points, their bars and their labels: a missed deposit (simulated 0) lies along the bottom.
+  const bool labels = r.points.size() <= 12;
+  constexpr double kLegW = 185, kLegH = 55;
+  auto covered = [&](double bx, double by) {
+    int k = 0;
+    for (const auto& p : r.points) {
+      const double px = X(p.observed_m), py = Y(p.simulated_m);
+      const double x0 = X(p.observed_min_m.value_or(p.observed_m)) - 6;
+      const double x1 = std::max(X(p.observed_max_m.value_or(p.observed_m)) + 6,
+                                 labels ? px + 8 + io::plot::text_width(cr, p.name, 11) : px + 6);
+      const double y0 = labels ? py - 20 : py - 6, y1 = py + 6;
+      k += x1 > bx && x0 < bx + kLegW && y1 > by && y0 < by + kLegH;
+    }
+    return k;
+  };
+  const double brx = L + P - kLegW, bry = T + P - kLegH, tlx = L, tly = T + 10;
+  const bool top_left = covered(tlx, tly) < covered(brx, bry);
+  const double lx = top_left ? tlx : brx, ly = top_left ? tly : bry;
   cairo_set_source_rgb(cr, kFpColour.r, kFpColour.g, kFpColour.b);
-  cairo_arc(cr, L + P - 170, T + P - 40, 5.5, 0, 2 * std::numbers::pi);
+  cairo_arc(cr, lx + 15, ly + 15, 5.5, 0, 2 * std::numbers::pi);
   cairo_fill(cr);
   cairo_set_source_rgb(cr, kFnColour.r, kFnColour.g, kFnColour.b);
   cairo_set_line_width(cr, 2.0);
-  cairo_move_to(cr, L + P - 180, T + P - 18);
-  cairo_line_to(cr, L + P - 160, T + P - 18);
+  cairo_move_to(cr, lx + 5, ly + 37);
+  cairo_line_to(cr, lx + 25, ly + 37);
   cairo_stroke(cr);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, L + P - 150, T + P - 36, "survey point", 11);
-  text(cr, L + P - 150, T + P - 14, "observed range", 11);
+  text(cr, lx + 35, ly + 19, "survey point", 11);
+  text(cr, lx + 35, ly + 41, "observed range", 11);
   // Points, with the observed range as a bar.
   for (const auto& p : r.points) {
     if (p.observed_min_m) {
@@ -141,7 +159,7 @@ void write_depth_scatter_png(const std::filesystem::path& path, const Validation
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
-    if (r.points.size() <= 12) text(cr, X(p.observed_m) + 8, Y(p.simulated_m) - 8, p.name, 11);
+    if (labels) text(cr, X(p.observed_m) + 8, Y(p.simulated_m) - 8, p.name, 11);
   }
   save(path, surface.get());
 }
