@@ -4,12 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <string>
 
-#include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
 #include "app/io/plot.hpp"
 
@@ -18,11 +16,9 @@ namespace runout::maps {
 namespace {
 
 struct CairoDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
 using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
 using io::plot::fmt;  // the shared Cairo helpers (app/io/plot.hpp)
 using io::plot::nice_step;
@@ -46,14 +42,6 @@ Surface make_surface(const std::filesystem::path& path, int w, int h) {
   return s;
 }
 
-void save(const std::filesystem::path& path, cairo_surface_t* s) {
-  io::write_via_temporary(path, [&](const std::string& tmp) {
-    const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw io::IoError(path.string() + ": cannot write the PNG: " + cairo_status_to_string(st));
-  });
-}
-
 }  // namespace
 
 void write_depth_scatter_png(const std::filesystem::path& path, const ValidationReport& r) {
@@ -69,11 +57,8 @@ void write_depth_scatter_png(const std::filesystem::path& path, const Validation
   const auto X = [&](double v) { return L + v / vmax * P; };
   const auto Y = [&](double v) { return T + P - v / vmax * P; };
 
-  Surface surface = make_surface(path, W, H);
-  Context ctx(cairo_create(surface.get()));
-  cairo_t* cr = ctx.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const io::plot::Canvas canvas(W, H, path.string());  // white, written atomically
+  cairo_t* cr = canvas.cr();
   cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
   text(cr, L, 32, "Deposit depth at survey points: observed vs simulated", 17, 0, true);
   std::string sub = "n = " + std::to_string(r.depth ? r.depth->n : 0);
@@ -161,7 +146,7 @@ void write_depth_scatter_png(const std::filesystem::path& path, const Validation
     cairo_stroke(cr);
     if (labels) text(cr, X(p.observed_m) + 8, Y(p.simulated_m) - 8, p.name, 11);
   }
-  save(path, surface.get());
+  canvas.write(path);
 }
 
 void write_confusion_png(const std::filesystem::path& path, const ExtentResult& e) {
@@ -198,11 +183,8 @@ void write_confusion_png(const std::filesystem::path& path, const ExtentResult& 
   }
   cairo_surface_mark_dirty(cells.get());
 
-  Surface surface = make_surface(path, W, H);
-  Context ctx(cairo_create(surface.get()));
-  cairo_t* cr = ctx.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const io::plot::Canvas canvas(W, H, path.string());  // white, written atomically
+  cairo_t* cr = canvas.cr();
   cairo_save(cr);
   cairo_translate(cr, L, T);
   cairo_scale(cr, mw / e.nx, mh / e.ny);
@@ -289,7 +271,7 @@ void write_confusion_png(const std::filesystem::path& path, const ExtentResult& 
     text(cr, lx, ly, std::string(k) + " = " + fmt("%.3f", v), 13);
     ly += 20;
   }
-  save(path, surface.get());
+  canvas.write(path);
 }
 
 }  // namespace runout::maps

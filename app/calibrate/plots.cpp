@@ -5,12 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <memory>
 #include <numbers>
 
-#include "app/io/atomic_file.hpp"
-#include "app/io/error.hpp"
 #include "app/io/plot.hpp"
 
 namespace runout::calibrate {
@@ -37,11 +33,6 @@ struct Frame {
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   [[nodiscard]] double X(double x) const { return px0 + (x - x0) * pw / (x1 - x0); }
   [[nodiscard]] double Y(double y) const { return py0 + (y1 - y) * ph / (y1 - y0); }
-};
-
-struct CairoDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
 
 void axes(cairo_t* cr, const Frame& f, const std::string& xlabel, const std::string& ylabel,
@@ -139,12 +130,8 @@ void write_calibration_png(const std::filesystem::path& path, const std::string&
                            const std::vector<BiaxialResult>& tests, const MohrCoulombFit& fit,
                            const PlotTargets& target) {
   constexpr int kW = 1650, kH = 560;
-  std::unique_ptr<cairo_surface_t, CairoDeleter> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, kW, kH));
-  std::unique_ptr<cairo_t, CairoDeleter> owner(cairo_create(surface.get()));
-  cairo_t* cr = owner.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const io::plot::Canvas canvas(kW, kH, path.string());  // white, written atomically
+  cairo_t* cr = canvas.cr();
   colour(cr, {0.1, 0.1, 0.1});
   text(cr, 20, 28, title, 15, 0.0, true);
 
@@ -226,12 +213,7 @@ void write_calibration_png(const std::filesystem::path& path, const std::string&
        "target (dashed): c = " + fmt("%.1f", target.c_pa / 1e3) + " kPa, \u03c6 = " +
            fmt("%.1f", target.phi_deg) + "\u00b0", 11);
 
-  cairo_surface_flush(surface.get());
-  io::write_via_temporary(path, [&](const std::string& tmp) {
-    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw io::IoError(path.string() + ": cannot write the PNG: " + cairo_status_to_string(st));
-  });
+  canvas.write(path);
 }
 
 }  // namespace runout::calibrate
