@@ -504,11 +504,12 @@ void Simulation::rebuild() {
     v->resize(std::max(v->size(), nb), 0.0);
 }
 
-// Chunks of pairs (pair_pass()) run in parallel, by parity, when no particle is in two
-// chunks of the same parity. The particles of a chunk are in [i of its first pair, the
-// largest j of its pairs] (rows are in i order, j > i). The chunk is the fewest blocks
-// (1, 2, 4 .. kMaxChunkBlocks) for which that holds, for balance between the threads; it
-// depends on the list alone, not on the thread count.
+// Chunks of pairs (pair_pass()) run in parallel when no particle is in two chunks of the
+// same parity: then chunk c shares particles with chunks c - 1 and c + 1 only. The
+// particles of a chunk are in [i of its first pair, the largest j of its pairs] (rows are
+// in i order, j > i). The chunk is the fewest blocks (1, 2, 4 .. kMaxChunkBlocks) for which
+// that holds, for balance between the threads; it depends on the list alone, not on the
+// thread count.
 void Simulation::choose_pair_chunks() {
   const std::size_t np = pairs_.size();
   const std::size_t nblk = (np + kBlock - 1) / kBlock;

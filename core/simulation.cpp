@@ -322,24 +322,38 @@ void Simulation::step_impl() {
   if (!forces_ready_) evaluate_forces<L, Rolling, E>();
   const bool timed = s_.time_phases;
   const double t0 = timed ? omp_get_wtime() : 0.0;
-  drift();  // eqs. 1-2: half kick with F(t), then x(t+dt)
+  // Eqs. 1-2: half kick with F(t), then x(t+dt). Where the scene allows (team_step_ok()),
+  // in the parallel region of the pair pass, which then does the rest of the step as well
+  // unless the list must be rebuilt first (it returns false).
+  double drift_s = 0.0;  // the drift's part of that region [s]
+  const bool done = team_step_ok() ? pair_pass<L, Rolling, E, true, true>(&drift_s) : (drift(), false);
   double t1 = timed ? omp_get_wtime() : 0.0;
-  stats_.seconds_drift += t1 - t0;
-  if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) {
-    rebuild();
-    const double t = timed ? omp_get_wtime() : 0.0;
-    stats_.seconds_rebuild += t - t1;
-    t1 = t;
+  if (done) {
+    stats_.seconds_drift += drift_s;
+    stats_.seconds_forces += t1 - t0 - drift_s;
+  } else {
+    stats_.seconds_drift += t1 - t0;
+    if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) {
+      rebuild();
+      const double t = timed ? omp_get_wtime() : 0.0;
+      stats_.seconds_rebuild += t - t1;
+      t1 = t;
+    }
+    if (pore_) pore_pass();            // F(t+dt): pore water, bonds,
+    if (!bonds_.i.empty()) bond_pass();
+    pair_pass<L, Rolling, E, true>();  // pairs and attraction, then the particle pass with
+                                       // the second half kick (eq. 3)
+    if (timed) stats_.seconds_forces += omp_get_wtime() - t1;
   }
-  if (pore_) pore_pass();                    // F(t+dt): pore water, bonds,
-  if (!bonds_.i.empty()) bond_pass();
-  pair_pass<L, Rolling, E, true>();          // pairs and attraction, then the particle
-                                             // pass with the second half kick (eq. 3)
-  if (timed) stats_.seconds_forces += omp_get_wtime() - t1;
   if (!bonds_.i.empty()) remove_failed_bonds();
   if (s_.sleep.enabled) sleep_update();
   time_ += dt_;
   ++stats_.steps;
+}
+
+bool Simulation::team_step_ok() const {
+  return !s_.sleep.enabled && !pore_ && bonds_.i.empty() && !needs_rebuild_ &&
+         static_cast<std::int64_t>(p_.size()) >= s_.parallel_min && team_chunks(omp_get_max_threads());
 }
 
 void Simulation::drift() {
@@ -372,35 +386,9 @@ void Simulation::drift() {
     y[i] += vy[i] * dt;
     return vx[i] * vx[i] + vy[i] * vy[i];
   };
-  // Without sleeping (no disk is asleep): the same arithmetic as a plain loop over a range,
-  // which the compiler vectorises (the per-disk branches of kick_drift() keep it scalar).
-  auto kick_drift_range = [=](std::int64_t i0, std::int64_t i1) {
-    double* __restrict x_ = x, * __restrict y_ = y, * __restrict vx_ = vx, * __restrict vy_ = vy,
-                       * __restrict om_ = w, * __restrict fx_ = fx, * __restrict fy_ = fy,
-                       * __restrict mz_ = mz;
-    const double* __restrict im_ = im, * __restrict ii_ = ii;
-    double m = 0.0;
-#pragma omp simd reduction(max : m)
-    for (std::int64_t i = i0; i < i1; ++i) {
-      const double mobile = im_[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
-      const double ux = vx_[i] + h * (fx_[i] * im_[i] + gx * mobile);
-      const double uy = vy_[i] + h * (fy_[i] * im_[i] + gy * mobile);
-      vx_[i] = ux;
-      vy_[i] = uy;
-      om_[i] += h * mz_[i] * ii_[i];
-      fx_[i] = 0.0;
-      fy_[i] = 0.0;
-      mz_[i] = 0.0;
-      x_[i] += ux * dt;
-      y_[i] += uy * dt;
-      const double v2 = ux * ux + uy * uy;
-      m = m > v2 ? m : v2;
-    }
-    return m;
-  };
   double v2max = 0.0;
   const bool parallel = n >= s_.parallel_min;  // see for_each_index()
-  if (parallel && team_pair_pass() && chunk_count() >= 3) {
+  if (parallel && team_chunks(omp_get_max_threads())) {
     // Each thread the disks whose particle pass it did in the last step (team_share()),
     // in blocks, with stealing (TeamQueue; the largest speed is the same in any order).
     const int nt = omp_get_max_threads();
@@ -415,7 +403,7 @@ void Simulation::drift() {
       const auto i0 = static_cast<std::int64_t>(sh.i0 + k * kBlock);
       const auto i1 = std::min(i0 + static_cast<std::int64_t>(kBlock), static_cast<std::int64_t>(sh.i1));
       if (zero) {
-        v2max = std::max(v2max, kick_drift_range(i0, i1));
+        v2max = std::max(v2max, kick_drift_block(i0, i1));
       } else {
         for (std::int64_t i = i0; i < i1; ++i) v2max = std::max(v2max, kick_drift(i));
       }
@@ -425,10 +413,10 @@ void Simulation::drift() {
     if (parallel) {
 #pragma omp parallel for schedule(static) reduction(max : v2max)
       for (std::int64_t b = 0; b < nb; ++b)
-        v2max = std::max(v2max, kick_drift_range(b * static_cast<std::int64_t>(kBlock),
+        v2max = std::max(v2max, kick_drift_block(b * static_cast<std::int64_t>(kBlock),
                                                  std::min(n, (b + 1) * static_cast<std::int64_t>(kBlock))));
     } else {
-      v2max = kick_drift_range(0, n);
+      v2max = kick_drift_block(0, n);
     }
   } else if (parallel) {
 #pragma omp parallel for schedule(static) reduction(max : v2max)
@@ -438,6 +426,48 @@ void Simulation::drift() {
   }
   max_disp_ += std::sqrt(v2max) * dt;
   forces_zeroed_ = zero;
+  move_walls();
+}
+
+// Without sleeping (no disk is asleep): the half kick and drift of disks [i0, i1) as a plain
+// loop, which the compiler vectorises (the per-disk branches of drift()'s kick_drift() keep
+// that scalar), with the forces zeroed after; returns the largest squared speed [m^2/s^2].
+double Simulation::kick_drift_block(std::int64_t i0, std::int64_t i1) {
+  const double dt = dt_, h = 0.5 * dt_;
+  const double gx = s_.gravity_x, gy = s_.gravity_y;
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict om = p_.omega.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict mz = p_.moment.data();
+  const double* __restrict im = p_.inv_mass.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  double m = 0.0;
+#pragma omp simd reduction(max : m)
+  for (std::int64_t i = i0; i < i1; ++i) {
+    const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
+    const double ux = vx[i] + h * (fx[i] * im[i] + gx * mobile);
+    const double uy = vy[i] + h * (fy[i] * im[i] + gy * mobile);
+    vx[i] = ux;
+    vy[i] = uy;
+    om[i] += h * mz[i] * ii[i];
+    fx[i] = 0.0;
+    fy[i] = 0.0;
+    mz[i] = 0.0;
+    x[i] += ux * dt;
+    y[i] += uy * dt;
+    const double v2 = ux * ux + uy * uy;
+    m = m > v2 ? m : v2;
+  }
+  return m;
+}
+
+// Walls with a velocity move by it over one step (drift()).
+void Simulation::move_walls() {
+  const double dt = dt_;
   double wall_step = 0.0;  // largest wall displacement this step [m]
   for (int k = 0; k < w_.polyline_count(); ++k) {
     const double ux = w_.velocity_x[k], uy = w_.velocity_y[k];
@@ -449,20 +479,26 @@ void Simulation::drift() {
   wall_shift_ += wall_step;
 }
 
-template <ContactLaw L, bool Rolling, bool E, bool Integrate>
-void Simulation::pair_pass() {
+template <ContactLaw L, bool Rolling, bool E, bool Integrate, bool Drift>
+bool Simulation::pair_pass(double* drift_seconds) {
   // One flat loop over the listed pairs, in blocks of kBlock. The body is free of branches,
   // so the compiler vectorises it (SIMD over pairs, gathers for the particles); it writes
   // each pair's force and moments into a buffer (on the stack, or the list's out_* arrays
   // with sleeping on, kept between steps), to which the attraction is added. A plain loop
   // then adds the buffer to both particles (p_.fx, fy, moment) in pair order. Blocks run in
-  // chunks of chunk_blocks_: the even chunks in parallel, then the odd ones. rebuild() picks
-  // a chunk size for which no particle is in two chunks of the same parity (the list is in
-  // cell order, so a chunk spans a narrow band of particles), else all chunks run on one
-  // thread in the same order. Each particle thus gets its pair forces summed in one order
-  // whatever the thread count, and whether sleeping is on or off. Then the particle pass
-  // (walls, bonds, external forces, damping, the second half kick), fused into the odd
-  // chunks where the chunks allow it (below), else as a pass of its own.
+  // chunks of chunk_blocks_, each thread a contiguous share of them in order. rebuild()
+  // picks a chunk size for which no particle is in two chunks of the same parity (the list
+  // is in cell order, so a chunk spans a narrow band of particles): then only neighbouring
+  // chunks share particles, and only the first chunk of each share needs care (below).
+  // Without such a size, all chunks run on one thread. Each particle gets its pair forces
+  // summed in pair order whatever the thread count and share sizes, and whether sleeping
+  // is on or off. Then the particle pass (walls, bonds, external forces, damping, the
+  // second half kick), fused into the chunks where they allow it (below), else as a pass
+  // of its own.
+  //
+  // Drift: the step's drift too, in the same parallel region (team_step_ok()): each thread
+  // drifts the disks it finishes, then the team decides from the largest speed whether the
+  // list must be rebuilt first; if so, nothing more is done and the call returns false.
   const std::size_t np = pairs_.size();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
@@ -626,7 +662,7 @@ void Simulation::pair_pass() {
   double* __restrict pfx = p_.fx.data();
   double* __restrict pfy = p_.fy.data();
   double* __restrict pmz = p_.moment.data();
-  if (!forces_zeroed_)  // drift() zeroes them without sleeping
+  if (!forces_zeroed_ && !Drift)  // drift() zeroes them without sleeping
     for_each_index(static_cast<std::int64_t>(block_count(n)),
                    static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
       const std::size_t i1 = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
@@ -636,55 +672,84 @@ void Simulation::pair_pass() {
   forces_zeroed_ = false;
   const std::int64_t cb = std::max<std::int64_t>(chunk_blocks_, 1);
   const std::int64_t nchunk = chunk_count();
-  auto chunk = [&](std::int64_t c) {
-    alignas(64) double bfx[kBlock], bfy[kBlock], bmi[kBlock], bmj[kBlock];
+  // Adds the forces in o* of pairs [q0, q1) to their disks in [lo, hi), in pair order.
+  auto scatter = [&](std::size_t q0, std::size_t q1, const double* __restrict ofx,
+                     const double* __restrict ofy, const double* __restrict omi,
+                     const double* __restrict omj, std::size_t lo, std::size_t hi) {
+    const std::uint32_t* __restrict ii = ii_ + q0;
+    const std::uint32_t* __restrict jj = jj_ + q0;
+    const std::size_t m = q1 - q0;
+    if (quiet == nullptr && lo == 0 && hi == n) {
+      for (std::size_t q = 0; q < m; ++q) {
+        const std::uint32_t i = ii[q], j = jj[q];
+        pfx[i] += ofx[q];
+        pfy[i] += ofy[q];
+        pmz[i] += omi[q];
+        pfx[j] -= ofx[q];
+        pfy[j] -= ofy[q];
+        pmz[j] += omj[q];
+      }
+      return;
+    }
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::uint32_t i = ii[q], j = jj[q];
+      if (i >= lo && i < hi && (quiet == nullptr || !quiet[i])) {
+        pfx[i] += ofx[q];
+        pfy[i] += ofy[q];
+        pmz[i] += omi[q];
+      }
+      if (j >= lo && j < hi && (quiet == nullptr || !quiet[j])) {
+        pfx[j] -= ofx[q];
+        pfy[j] -= ofy[q];
+        pmz[j] += omj[q];
+      }
+    }
+  };
+  // The four output arrays of block b: the list's out_* with sleeping on, else those of
+  // keep (a chunk's worth each, for a chunk whose sums are finished by another thread), else
+  // the stack buffer.
+  const std::size_t keep_stride = static_cast<std::size_t>(cb) * kBlock;
+  struct Out {
+    double *fx, *fy, *mi, *mj;
+  };
+  auto outputs = [&](std::int64_t b, std::int64_t c, double* keep, double* stack) -> Out {
+    const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
+    if (store)
+      return {pairs_.out_fx.data() + q0, pairs_.out_fy.data() + q0, pairs_.out_mi.data() + q0,
+              pairs_.out_mj.data() + q0};
+    if (keep != nullptr) {
+      double* k = keep + static_cast<std::size_t>(b - c * cb) * kBlock;
+      return {k, k + keep_stride, k + 2 * keep_stride, k + 3 * keep_stride};
+    }
+    return {stack, stack + kBlock, stack + 2 * kBlock, stack + 3 * kBlock};
+  };
+  // Chunk c: its pairs' forces, added to their disks from lo on. With lo > 0 the outputs are
+  // kept (in keep without sleeping), for handoff() to add the rest.
+  auto chunk = [&](std::int64_t c, std::size_t lo, double* keep) {
+    alignas(64) double stack[4 * kBlock];
     const std::int64_t b1 = std::min(nb, (c + 1) * cb);
     for (std::int64_t b = c * cb; b < b1; ++b) {
       const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
       const std::size_t q1 = std::min(np, q0 + kBlock);
-      double* ofx = store ? pairs_.out_fx.data() + q0 : bfx;
-      double* ofy = store ? pairs_.out_fy.data() + q0 : bfy;
-      double* omi = store ? pairs_.out_mi.data() + q0 : bmi;
-      double* omj = store ? pairs_.out_mj.data() + q0 : bmj;
-      if (skip == nullptr || !skip[b]) compute(b, q0, q1, ofx, ofy, omi, omj);
-      const std::uint32_t* __restrict ii = ii_ + q0;
-      const std::uint32_t* __restrict jj = jj_ + q0;
-      const std::size_t m = q1 - q0;
-      if (quiet == nullptr) {
-        for (std::size_t q = 0; q < m; ++q) {
-          const std::uint32_t i = ii[q], j = jj[q];
-          pfx[i] += ofx[q];
-          pfy[i] += ofy[q];
-          pmz[i] += omi[q];
-          pfx[j] -= ofx[q];
-          pfy[j] -= ofy[q];
-          pmz[j] += omj[q];
-        }
-      } else {
-        for (std::size_t q = 0; q < m; ++q) {
-          const std::uint32_t i = ii[q], j = jj[q];
-          if (!quiet[i]) {
-            pfx[i] += ofx[q];
-            pfy[i] += ofy[q];
-            pmz[i] += omi[q];
-          }
-          if (!quiet[j]) {
-            pfx[j] -= ofx[q];
-            pfy[j] -= ofy[q];
-            pmz[j] += omj[q];
-          }
-        }
-      }
+      const Out o = outputs(b, c, keep, stack);
+      if (skip == nullptr || !skip[b]) compute(b, q0, q1, o.fx, o.fy, o.mi, o.mj);
+      scatter(q0, q1, o.fx, o.fy, o.mi, o.mj, lo, n);
     }
   };
-  // Even chunks, then odd chunks (k-th chunk of a parity: 2k + parity).
-  const bool parallel = team_pair_pass();
-  // The particle pass, fused: with chunks that keep the parities apart, the disks of range
-  // c = [i of the first pair of chunk c, that of chunk c+1) are in chunks c-1 and c only
-  // (chunk c-2 ends below them, chunk c+1 starts above). So once the even chunks are done,
-  // odd chunk c completes ranges c and c+1 (and chunk 1 range 0), and passes them on while
-  // their data are in cache. Per disk the work is that of particle_pass(); the sums go by
-  // range, in range order.
+  // The rest of chunk(c, lo, keep): its forces on the disks below lo.
+  auto handoff = [&](std::int64_t c, std::size_t lo, double* keep) {
+    const std::int64_t b1 = std::min(nb, (c + 1) * cb);
+    for (std::int64_t b = c * cb; b < b1; ++b) {
+      const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
+      const Out o = outputs(b, c, keep, nullptr);
+      scatter(q0, std::min(np, q0 + kBlock), o.fx, o.fy, o.mi, o.mj, 0, lo);
+    }
+  };
+  // The particle pass, fused: with chunks that keep the parities apart (rebuild()), the
+  // disks of range c = [i of the first pair of chunk c, that of chunk c+1) are in chunks c-1
+  // and c only (chunk c-2 ends below them, chunk c+1 starts above). So range c is complete
+  // once chunks c-1 and c are done, and is passed on then, while its data are in cache. Per
+  // disk the work is that of particle_pass(); the sums go by range, in range order.
   const bool fuse = chunk_blocks_ > 0 && nchunk >= 3;
   auto finish = [&](std::int64_t c) {
     particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), c);
@@ -693,46 +758,103 @@ void Simulation::pair_pass() {
     particle_pass_begin();
     range_sums_.assign(static_cast<std::size_t>(nchunk) * range_stride(), 0.0);
   }
-  auto run_chunk = [&](std::int64_t c) {
-    chunk(c);
-    if (fuse && (c & 1) == 1) {
-      if (c == 1) finish(0);
-      finish(c);
-      if (c + 1 < nchunk) finish(c + 1);
+  const int nt = omp_get_max_threads();
+  const bool team = team_chunks(nt);
+  if constexpr (Drift) {
+    if (!team) {  // callers check team_chunks() first: this is the same step without it
+      drift();
+      forces_zeroed_ = false;
+      if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) return false;
     }
-  };
-  if (parallel) {
-    // One region: each thread its share of the even chunks, a barrier, then its share of
-    // the odd ones. A chunk writes only its own disks and sums, so which thread runs it
-    // does not change a bit. The shares are fixed (team_share()), and drift() gives each
-    // thread the disks it finishes here: a thread that took other chunks each step (a
-    // dynamic schedule) or another split of the disks in drift() would fetch them from the
-    // other core's cache (a guided schedule made 20k disks 30 % slower on 2 threads). A
-    // thread done with its share takes chunks left in the others' (TeamQueue): on a shared
-    // host, one that is preempted does not hold up the step.
-    const int nt = omp_get_max_threads();
-    team_even_.reset(nt);
-    team_odd_.reset(nt);
-    const auto nodd = static_cast<std::uint32_t>(nchunk / 2);  // odd chunk 2k+1 < nchunk
-    for (int t = 0; t < nt; ++t) {
-      const TeamShare sh = team_share(t, nt);
-      const auto k0 = static_cast<std::uint32_t>(sh.k0), k1 = static_cast<std::uint32_t>(sh.k1);
-      team_even_.set(t, k0, k1);
-      team_odd_.set(t, std::min(k0, nodd), std::min(k1, nodd));
+  }
+  if (team) {
+    // One region, no barrier: thread t runs its chunks [c0, c1) (team_share()) in order and
+    // finishes each range as it completes. Only the ranges at the share boundaries have
+    // pairs in two threads' chunks: range c0 of thread t gets forces from chunk c0 - 1 of
+    // thread t - 1 and from chunk c0. So thread t runs chunk c0 first, adds its forces on
+    // range c0 + 1 on, keeps the rest and signals; thread t - 1, after its last chunk, waits
+    // for that signal, adds the kept forces on range c0 (after those of its chunk c0 - 1,
+    // as in pair order) and finishes the range. Each disk gets its pair forces in pair
+    // order on any number of threads, so the thread count does not change a bit. Thread t
+    // thus writes only the disks it finishes, which drift() gives it too, and which stay in
+    // its core's cache from step to step. No stealing: a chunk runs after the one before it
+    // (they share a range); a thread preempted by the host holds up the step.
+    // The shares follow the threads' measured speeds (team_share()), so a core the host
+    // slows down gets fewer chunks; that changes no bit either.
+    if (!store) handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
+    handoff_signals_.reset(nt);
+    team_work_.resize(static_cast<std::size_t>(nt));
+    int team_size = nt;
+    double v2max = 0.0, drift_seconds_t0 = 0.0;  // as thread 0 saw it
+    bool go = true;
+    if constexpr (Drift) {
+      move_walls();
+      drift_barrier_.reset(nt);
     }
 #pragma omp parallel num_threads(nt)
     {
-      const int t = omp_get_thread_num();
-      team_even_.run(t, [&](int, std::uint32_t k) { run_chunk(2 * static_cast<std::int64_t>(k)); });
-#pragma omp barrier
-      team_odd_.run(t, [&](int, std::uint32_t k) { run_chunk(2 * static_cast<std::int64_t>(k) + 1); });
+      const int t = omp_get_thread_num(), nth = omp_get_num_threads();
+      const double t0 = omp_get_wtime();
+      const TeamShare sh = team_share(t, nth);
+      double idle = 0.0;  // waiting for other threads [s]
+      bool my_go = true;
+      if constexpr (Drift) {
+        // Eqs. 1-2 for this thread's disks, then the test of step_impl() on the largest
+        // speed of all (the same value, so the same answer, on every thread).
+        const double v2 = kick_drift_block(static_cast<std::int64_t>(sh.i0), static_cast<std::int64_t>(sh.i1));
+        const double w0 = omp_get_wtime();
+        const double v2all = drift_barrier_.arrive_max(t, nth, v2);
+        const double w1 = omp_get_wtime();
+        idle = w1 - w0;
+        my_go = !(needs_rebuild_ || (max_disp_ + std::sqrt(v2all) * dt) + wall_shift_ > 0.5 * skin_);
+        if (t == 0) {
+          v2max = v2all;
+          go = my_go;
+          drift_seconds_t0 = w1 - t0;
+        }
+      }
+      auto keep_of = [&](int s) {
+        return store ? nullptr : handoff_buf_.data() + static_cast<std::size_t>(s) * 4 * keep_stride;
+      };
+      if (my_go) {
+      for (std::int64_t c = sh.c0; c < sh.c1; ++c) {
+        if (t > 0 && c == sh.c0) {
+          chunk(c, range_start(c + 1), keep_of(t));
+          handoff_signals_.post(t);
+        } else {
+          chunk(c, 0, nullptr);
+          finish(c);
+        }
+      }
+      if (t + 1 < nth) {
+        const double w0 = omp_get_wtime();
+        handoff_signals_.wait(t + 1);
+        idle += omp_get_wtime() - w0;
+        handoff(sh.c1, range_start(sh.c1 + 1), keep_of(t + 1));
+        finish(sh.c1);
+      }
+      }
+      team_work_[t] = {omp_get_wtime() - t0 - idle, sh.c1 - sh.c0};
+      if (t == 0) team_size = nth;
     }
+    if constexpr (Drift) {
+      max_disp_ += std::sqrt(v2max) * dt;
+      if (drift_seconds != nullptr && s_.time_phases) *drift_seconds = drift_seconds_t0;
+      if (!go) {
+        forces_zeroed_ = true;
+        return false;
+      }
+    }
+    learn_team_speeds(team_size);
   } else {
-    for (std::int64_t c = 0; c < nchunk; c += 2) run_chunk(c);
-    for (std::int64_t c = 1; c < nchunk; c += 2) run_chunk(c);
+    for (std::int64_t c = 0; c < nchunk; ++c) {
+      chunk(c, 0, nullptr);
+      if (fuse) finish(c);
+    }
   }
   if (fuse) particle_pass_end<E>(nchunk);
   else particle_pass<L, Rolling, E, Integrate>();
+  return true;
 }
 
 std::int64_t Simulation::chunk_count() const {
@@ -751,17 +873,52 @@ bool Simulation::team_pair_pass() const {
   return chunk_blocks_ > 0 && static_cast<std::int64_t>(pairs_.size()) >= s_.parallel_min;
 }
 
-// Thread t takes the chunk pairs (2k, 2k+1) for k in [k0, k1), an equal number each. Odd
-// chunk c finishes ranges c and c+1 (and chunk 1 range 0), so its particles are the ranges
-// from 2 k0 + 1 (0 for the first thread) up to 2 k1.
+bool Simulation::team_chunks(int nt) const {
+  return team_pair_pass() && nt > 1 && chunk_count() >= 2 * nt;
+}
+
+// Thread t runs the chunks [c0, c1): shares in proportion to the threads' speeds measured in
+// the last steps (learn_team_speeds()), equal until they are known; at least one chunk each.
+// Range c is finished by the thread that runs chunk c, except range c0 of a thread after the
+// first: the thread before finishes it (pair_pass()). So thread t's particles are the ranges
+// from c0 + 1 (0 for the first thread) up to c1.
 Simulation::TeamShare Simulation::team_share(int t, int nt) const {
-  const std::int64_t kk = (chunk_count() + 1) / 2;
+  const std::int64_t nc = chunk_count();
+  const bool known = static_cast<int>(team_cost_.size()) == nt &&
+                     std::all_of(team_cost_.begin(), team_cost_.end(), [](double c) { return c > 0.0; });
+  // First chunk of thread u: nc times the speed share of the threads before u.
+  auto first = [&](int u) -> std::int64_t {
+    if (u <= 0) return 0;
+    if (u >= nt) return nc;
+    std::int64_t c = nc * u / nt;
+    if (known) {
+      double before = 0.0, all = 0.0;
+      for (int v = 0; v < nt; ++v) (v < u ? before : all) += 1.0 / team_cost_[v];
+      all += before;
+      c = std::llround(static_cast<double>(nc) * before / all);
+    }
+    return std::clamp<std::int64_t>(c, u, nc - (nt - u));
+  };
   TeamShare s;
-  s.k0 = kk * t / nt;
-  s.k1 = kk * (t + 1) / nt;
-  s.i0 = s.k0 == 0 ? 0 : range_start(2 * s.k0 + 1);
-  s.i1 = t + 1 == nt ? p_.size() : range_start(2 * s.k1 + 1);
+  s.c0 = first(t);
+  s.c1 = first(t + 1);
+  s.i0 = t == 0 ? 0 : range_start(s.c0 + 1);
+  s.i1 = t + 1 == nt ? p_.size() : range_start(s.c1 + 1);
   return s;
+}
+
+// Each thread's time per chunk in the team pair pass just run, smoothed over steps; one
+// step's figure is taken within a factor of 2 of the estimate, so that one preemption does
+// not move the shares far.
+void Simulation::learn_team_speeds(int nt) {
+  if (static_cast<int>(team_cost_.size()) != nt) team_cost_.assign(static_cast<std::size_t>(nt), 0.0);
+  for (int t = 0; t < nt; ++t) {
+    const TeamWork& w = team_work_[t];
+    if (w.chunks <= 0 || !(w.seconds > 0.0)) continue;
+    const double per = w.seconds / static_cast<double>(w.chunks);
+    double& c = team_cost_[t];
+    c = c > 0.0 ? c + 0.25 * (std::clamp(per, 0.5 * c, 2.0 * c) - c) : per;
+  }
 }
 
 // Contacts of disk i with its wall candidates (the segment interiors and end points of

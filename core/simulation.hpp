@@ -15,6 +15,7 @@
 #include "core/state_visitor.hpp"
 #include "core/pore_water.hpp"
 #include "core/team_queue.hpp"
+#include "core/team_sync.hpp"
 #include "core/walls.hpp"
 
 namespace runout::core {
@@ -185,8 +186,8 @@ class Simulation {
   void step_impl();
   template <ContactLaw L, bool Rolling, bool E>
   void evaluate_forces();
-  template <ContactLaw L, bool Rolling, bool E, bool Integrate>
-  void pair_pass();
+  template <ContactLaw L, bool Rolling, bool E, bool Integrate, bool Drift = false>
+  bool pair_pass(double* drift_seconds = nullptr);
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_pass();
   void particle_pass_begin();
@@ -207,14 +208,20 @@ class Simulation {
   [[nodiscard]] std::size_t range_start(std::int64_t c) const;
   /// Whether the pair pass runs its chunks on the team, with the particle pass fused.
   [[nodiscard]] bool team_pair_pass() const;
-  /// Thread t's share of the team pair pass: the chunks 2k and 2k+1 for k in [k0, k1), and
-  /// the particles [i0, i1) whose particle pass it does; drift() gives them to it too, so a
-  /// disk's data stay in one core's cache from step to step.
+  /// Whether a team of nt runs the pair pass: team_pair_pass(), nt > 1, two chunks a thread.
+  [[nodiscard]] bool team_chunks(int nt) const;
+  /// Whether the step's drift can run in the pair pass's region (pair_pass<.., Drift>):
+  /// no pass comes between them (pore water, bonds) and no disk sleeps.
+  [[nodiscard]] bool team_step_ok() const;
+  /// Thread t's share of the team pair pass: the chunks [c0, c1), and the particles
+  /// [i0, i1) whose particle pass it does; drift() gives them to it too, so a disk's data
+  /// stay in one core's cache from step to step.
   struct TeamShare {
-    std::int64_t k0 = 0, k1 = 0;
+    std::int64_t c0 = 0, c1 = 0;
     std::size_t i0 = 0, i1 = 0;
   };
   [[nodiscard]] TeamShare team_share(int t, int nt) const;
+  void learn_team_speeds(int nt);
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
@@ -225,6 +232,8 @@ class Simulation {
   template <ContactLaw L, bool Rolling, bool E>
   [[gnu::noinline]] void wall_contacts(std::size_t i, WallTally& t, double* wfx, double* wfy);
   void drift();
+  [[gnu::noinline]] double kick_drift_block(std::int64_t i0, std::int64_t i1);
+  void move_walls();
   void bond_pass();
   void ensure_pair_outputs();
   void pore_pass();
@@ -297,9 +306,22 @@ class Simulation {
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
-  // Shares of the team passes, with stealing (team_queue.hpp): the even and the odd chunks
-  // of the pair pass, and drift()'s blocks of disks.
-  TeamQueue team_even_, team_odd_, team_drift_;
+  // drift()'s blocks of disks, shared out with stealing (team_queue.hpp).
+  TeamQueue team_drift_;
+  // The team pair pass (pair_pass()): the outputs of each thread's first chunk, kept for
+  // the thread before (4 arrays of a chunk each per thread, without sleeping), and the
+  // signal that they are ready.
+  std::vector<double> handoff_buf_;
+  TeamSignals handoff_signals_;
+  TeamMaxBarrier drift_barrier_;  ///< the drift's largest speed, in the same region
+  // Per thread: its work in the last team pair pass, and its smoothed time per chunk [s]
+  // (team_share(), learn_team_speeds()). Timing only: no result depends on them.
+  struct alignas(64) TeamWork {
+    double seconds = 0.0;
+    std::int64_t chunks = 0;
+  };
+  std::vector<TeamWork> team_work_;
+  std::vector<double> team_cost_;
   std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]

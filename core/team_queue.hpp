@@ -5,7 +5,7 @@
 // the same core step after step, so their data stay in its cache); when the host preempts
 // one thread, the others finish its share instead of waiting for it at the barrier.
 // Results do not depend on who runs an item as long as each item writes only its own data
-// (the callers' rule: see Simulation::pair_pass()).
+// (the callers' rule: see Simulation::drift()).
 #include <atomic>
 #include <cstdint>
 #include <memory>

@@ -63,8 +63,9 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
     const Final a = run_collapse(1, 1, law);
     const Final b = run_collapse(1, 1, law);
     const Final c = run_collapse(2, 1, law);
-    // More threads than this machine's 2 cores: preempted threads' chunks are taken over by
-    // the others (core/team_queue.hpp), in another order on another core.
+    // More threads than this machine's 2 cores: preempted threads get fewer chunks in the
+    // next steps (Simulation::team_share()), and their drift blocks are taken over by the
+    // others (core/team_queue.hpp).
     const Final d = run_collapse(4, 1, law);
     EXPECT_EQ(a.x, b.x);
     EXPECT_EQ(a.y, b.y);
@@ -77,10 +78,11 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
 
 // A dense block of 2400 touching disks (rows 0.99 diameters apart: 1 % overlap) slumping
 // under tilted gravity, 300 steps. In cell order, the pair pass runs chunks of pairs in
-// parallel (even chunks, then odd ones); with the particles stored in a scrambled order and
-// never re-ordered, the partners of a row spread over the whole block, and only chunks as
-// large as half the list keep the parities apart (one chunk per parity: one thread). Either way the
-// thread count changes nothing, bit for bit.
+// parallel (a share of them per thread, the disks at the share boundaries handed from one
+// thread to the other, the drift in the same region); with the particles stored in a
+// scrambled order and never re-ordered, the partners of a row spread over the whole block,
+// and only chunks as large as half the list keep the parities apart (two chunks: one
+// thread). Either way the thread count changes nothing, bit for bit.
 static Final run_dense(int threads, bool scrambled) {
   omp_set_num_threads(threads);
   const Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
