@@ -2,3 +2,6 @@
 # bench/kernel_vs_lammps.py, which drives `runout bench`.
 add_executable(runout_micro_kernel micro_kernel.cpp)
 target_link_libraries(runout_micro_kernel PRIVATE runout::core runout::options benchmark::benchmark)
+# What a region, a barrier and the kernel's own team waits cost (core/team_sync.hpp).
+add_executable(runout_team_sync_cost team_sync_cost.cpp)
+target_link_libraries(runout_team_sync_cost PRIVATE runout::core)

@@ -497,8 +497,9 @@ bool Simulation::pair_pass(double* drift_seconds) {
   // of its own.
   //
   // Drift: the step's drift too, in the same parallel region (team_step_ok()): each thread
-  // drifts the disks it finishes, then the team decides from the largest speed whether the
-  // list must be rebuilt first; if so, nothing more is done and the call returns false.
+  // drifts the disks it finishes, then, after a barrier, each decides from the largest speed
+  // of all (the same answer on every thread) whether the list must be rebuilt first; if so,
+  // nothing more is done and the call returns false.
   const std::size_t np = pairs_.size();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
@@ -787,10 +788,7 @@ bool Simulation::pair_pass(double* drift_seconds) {
     int team_size = nt;
     double v2max = 0.0, drift_seconds_t0 = 0.0;  // as thread 0 saw it
     bool go = true;
-    if constexpr (Drift) {
-      move_walls();
-      drift_barrier_.reset(nt);
-    }
+    if constexpr (Drift) move_walls();
 #pragma omp parallel num_threads(nt)
     {
       const int t = omp_get_thread_num(), nth = omp_get_num_threads();
@@ -801,10 +799,13 @@ bool Simulation::pair_pass(double* drift_seconds) {
       if constexpr (Drift) {
         // Eqs. 1-2 for this thread's disks, then the test of step_impl() on the largest
         // speed of all (the same value, so the same answer, on every thread).
-        const double v2 = kick_drift_block(static_cast<std::int64_t>(sh.i0), static_cast<std::int64_t>(sh.i1));
+        team_work_[t].v2 =
+            kick_drift_block(static_cast<std::int64_t>(sh.i0), static_cast<std::int64_t>(sh.i1));
         const double w0 = omp_get_wtime();
-        const double v2all = drift_barrier_.arrive_max(t, nth, v2);
+#pragma omp barrier
         const double w1 = omp_get_wtime();
+        double v2all = 0.0;
+        for (int u = 0; u < nth; ++u) v2all = std::max(v2all, team_work_[u].v2);
         idle = w1 - w0;
         my_go = !(needs_rebuild_ || (max_disp_ + std::sqrt(v2all) * dt) + wall_shift_ > 0.5 * skin_);
         if (t == 0) {
@@ -834,7 +835,8 @@ bool Simulation::pair_pass(double* drift_seconds) {
         finish(sh.c1);
       }
       }
-      team_work_[t] = {omp_get_wtime() - t0 - idle, sh.c1 - sh.c0};
+      team_work_[t].seconds = omp_get_wtime() - t0 - idle;
+      team_work_[t].chunks = sh.c1 - sh.c0;
       if (t == 0) team_size = nth;
     }
     if constexpr (Drift) {

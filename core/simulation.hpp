@@ -313,12 +313,13 @@ class Simulation {
   // signal that they are ready.
   std::vector<double> handoff_buf_;
   TeamSignals handoff_signals_;
-  TeamMaxBarrier drift_barrier_;  ///< the drift's largest speed, in the same region
-  // Per thread: its work in the last team pair pass, and its smoothed time per chunk [s]
-  // (team_share(), learn_team_speeds()). Timing only: no result depends on them.
+  // Per thread: its work in the last team pair pass and its smoothed time per chunk [s]
+  // (team_share(), learn_team_speeds(); timing only, no result depends on them), and the
+  // largest speed after its drift (pair_pass<.., Drift>).
   struct alignas(64) TeamWork {
     double seconds = 0.0;
     std::int64_t chunks = 0;
+    double v2 = 0.0;  ///< the largest squared speed after its drift [m^2/s^2] (Drift)
   };
   std::vector<TeamWork> team_work_;
   std::vector<double> team_cost_;

@@ -1,25 +1,15 @@
 #pragma once
-// Waits between the threads of one OpenMP team, lighter than its barrier: a region's entry
-// and exit cost ~3.4 us on this project's 2-core machines and '#pragma omp barrier' ~1.7 us,
-// against ~0.5 us for a spinning barrier (bench/RESULTS.md, run 15). Each object serves one
-// use per reset(), called before the parallel region; a thread that has spun a while yields
-// its core, for teams larger than the machine.
-#include <algorithm>
+// A wait of one thread of an OpenMP team for another, where a barrier would hold up all of
+// them: on this project's 2-core machines a region's entry and exit cost ~3.4 us, a barrier
+// in it ~1.6 us more, a post and wait ~0.4 us (bench/team_sync_cost.cpp, bench/RESULTS.md).
+// One use per reset(), called before the parallel region; a thread that has spun a while
+// yields its core, for teams larger than the machine.
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <thread>
 
 namespace runout::core {
-
-namespace team_sync_detail {
-// Spins until ready(), yielding the core after the first 1024 tries.
-template <class F>
-void spin_until(F&& ready) {
-  for (unsigned k = 0; !ready(); ++k)
-    if (k >= 1024) std::this_thread::yield();
-}
-}  // namespace team_sync_detail
 
 /// One flag per thread: post(s) by thread s, wait(s) by another thread, which then sees
 /// everything thread s wrote before post(s).
@@ -43,7 +33,8 @@ class TeamSignals {
   }
   void post(int s) { flags_[s].use.store(use_, std::memory_order_release); }
   void wait(int s) const {
-    team_sync_detail::spin_until([&] { return flags_[s].use.load(std::memory_order_acquire) == use_; });
+    for (unsigned k = 0; flags_[s].use.load(std::memory_order_acquire) != use_; ++k)
+      if (k >= 1024) std::this_thread::yield();
   }
 
  private:
@@ -52,51 +43,6 @@ class TeamSignals {
   };
   std::unique_ptr<Flag[]> flags_;
   int capacity_ = 0;
-  std::uint64_t use_ = 0;
-};
-
-/// A barrier that also hands every thread the largest of the values the threads bring.
-class TeamMaxBarrier {
- public:
-  TeamMaxBarrier() = default;
-  // Scratch, set before each use: a copy starts empty.
-  TeamMaxBarrier(const TeamMaxBarrier&) {}
-  TeamMaxBarrier& operator=(const TeamMaxBarrier&) { return *this; }
-  TeamMaxBarrier(TeamMaxBarrier&&) noexcept {}
-  TeamMaxBarrier& operator=(TeamMaxBarrier&&) noexcept { return *this; }
-  ~TeamMaxBarrier() = default;
-
-  /// Starts a use by a team of up to n. Not thread-safe: call before the parallel region.
-  void reset(int n) {
-    if (n > capacity_) {
-      values_ = std::make_unique<Slot[]>(static_cast<std::size_t>(n));
-      capacity_ = n;
-    }
-    arrived_.store(0, std::memory_order_relaxed);
-    ++use_;
-  }
-  /// Called once by each thread t = 0 .. nt-1 of the team (nt as the region has it, at most
-  /// reset()'s n) with its value; returns, once all have arrived, the largest value (the
-  /// same on every thread).
-  double arrive_max(int t, int nt, double v) {
-    values_[t].v = v;
-    if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == nt)
-      open_.store(use_, std::memory_order_release);
-    else
-      team_sync_detail::spin_until([&] { return open_.load(std::memory_order_acquire) == use_; });
-    double m = values_[0].v;
-    for (int s = 1; s < nt; ++s) m = std::max(m, values_[s].v);
-    return m;
-  }
-
- private:
-  struct alignas(64) Slot {
-    double v = 0.0;
-  };
-  std::unique_ptr<Slot[]> values_;
-  int capacity_ = 0;
-  alignas(64) std::atomic<int> arrived_{0};
-  alignas(64) std::atomic<std::uint64_t> open_{0};
   std::uint64_t use_ = 0;
 };
 
