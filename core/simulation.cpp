@@ -392,6 +392,7 @@ void Simulation::drift() {
     // Each thread the disks whose particle pass it did in the last step (team_share()),
     // in blocks, with stealing (TeamQueue; the largest speed is the same in any order).
     const int nt = omp_get_max_threads();
+    plan_team_shares(nt);
     team_drift_.reset(nt);
     for (int t = 0; t < nt; ++t) {
       const TeamShare sh = team_share(t, nt);
@@ -782,6 +783,7 @@ bool Simulation::pair_pass(double* drift_seconds) {
     // (they share a range); a thread preempted by the host holds up the step.
     // The shares follow the threads' measured speeds (team_share()), so a core the host
     // slows down gets fewer chunks; that changes no bit either.
+    plan_team_shares(nt);
     if (!store) handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
     handoff_signals_.reset(nt);
     team_work_.resize(static_cast<std::size_t>(nt));
@@ -879,34 +881,45 @@ bool Simulation::team_chunks(int nt) const {
   return team_pair_pass() && nt > 1 && chunk_count() >= 2 * nt;
 }
 
-// Thread t runs the chunks [c0, c1): shares in proportion to the threads' speeds measured in
-// the last steps (learn_team_speeds()), equal until they are known; at least one chunk each.
-// Range c is finished by the thread that runs chunk c, except range c0 of a thread after the
-// first: the thread before finishes it (pair_pass()). So thread t's particles are the ranges
-// from c0 + 1 (0 for the first thread) up to c1.
+// Thread t runs the chunks [c0, c1), as plan_team_shares() set them for this list (an equal
+// number each otherwise). Range c is finished by the thread that runs chunk c, except range
+// c0 of a thread after the first: the thread before finishes it (pair_pass()). So thread t's
+// particles are the ranges from c0 + 1 (0 for the first thread) up to c1.
 Simulation::TeamShare Simulation::team_share(int t, int nt) const {
   const std::int64_t nc = chunk_count();
-  const bool known = static_cast<int>(team_cost_.size()) == nt &&
-                     std::all_of(team_cost_.begin(), team_cost_.end(), [](double c) { return c > 0.0; });
-  // First chunk of thread u: nc times the speed share of the threads before u.
-  auto first = [&](int u) -> std::int64_t {
-    if (u <= 0) return 0;
-    if (u >= nt) return nc;
-    std::int64_t c = nc * u / nt;
-    if (known) {
-      double before = 0.0, all = 0.0;
-      for (int v = 0; v < nt; ++v) (v < u ? before : all) += 1.0 / team_cost_[v];
-      all += before;
-      c = std::llround(static_cast<double>(nc) * before / all);
-    }
-    return std::clamp<std::int64_t>(c, u, nc - (nt - u));
-  };
+  const bool planned = team_first_.size() == static_cast<std::size_t>(nt) + 1 && team_first_nc_ == nc;
   TeamShare s;
-  s.c0 = first(t);
-  s.c1 = first(t + 1);
+  s.c0 = planned ? team_first_[t] : nc * t / nt;
+  s.c1 = planned ? team_first_[t + 1] : nc * (t + 1) / nt;
   s.i0 = t == 0 ? 0 : range_start(s.c0 + 1);
   s.i1 = t + 1 == nt ? p_.size() : range_start(s.c1 + 1);
   return s;
+}
+
+// The first chunk of each thread's share, for a team of nt: in proportion to the threads'
+// speeds (learn_team_speeds()), equal until they are known; at least one chunk each. A
+// boundary moves only when the speeds put it more than 0.8 of a chunk away: each move sends
+// a range of disks to the other core's cache, and at 5k disks the smoothed speeds put the
+// boundary in another chunk in ~1 step of 5 otherwise.
+void Simulation::plan_team_shares(int nt) {
+  const std::int64_t nc = chunk_count();
+  const bool fresh = team_first_.size() != static_cast<std::size_t>(nt) + 1 || team_first_nc_ != nc;
+  if (fresh) team_first_.assign(static_cast<std::size_t>(nt) + 1, 0);
+  team_first_nc_ = nc;
+  const bool known = static_cast<int>(team_cost_.size()) == nt &&
+                     std::all_of(team_cost_.begin(), team_cost_.end(), [](double c) { return c > 0.0; });
+  double all = 0.0;
+  if (known)
+    for (double c : team_cost_) all += 1.0 / c;
+  double before = 0.0;
+  for (int u = 1; u < nt; ++u) {
+    if (known) before += 1.0 / team_cost_[u - 1];
+    const double x = static_cast<double>(nc) * (known ? before / all : static_cast<double>(u) / nt);
+    std::int64_t& b = team_first_[u];
+    if (fresh || std::abs(x - static_cast<double>(b)) > 0.8) b = std::llround(x);
+    b = std::clamp<std::int64_t>(b, team_first_[u - 1] + 1, nc - (nt - u));
+  }
+  team_first_[nt] = nc;
 }
 
 // Each thread's time per chunk in the team pair pass just run, smoothed over steps; one

@@ -222,6 +222,7 @@ class Simulation {
   };
   [[nodiscard]] TeamShare team_share(int t, int nt) const;
   void learn_team_speeds(int nt);
+  void plan_team_shares(int nt);
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
@@ -323,6 +324,8 @@ class Simulation {
   };
   std::vector<TeamWork> team_work_;
   std::vector<double> team_cost_;
+  std::vector<std::int64_t> team_first_;  ///< first chunk of each share, and the chunk count
+  std::int64_t team_first_nc_ = 0;        ///< for which they were planned (plan_team_shares())
   std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
