@@ -781,8 +781,8 @@ bool Simulation::pair_pass(double* drift_seconds) {
     // thus writes only the disks it finishes, which drift() gives it too, and which stay in
     // its core's cache from step to step. No stealing: a chunk runs after the one before it
     // (they share a range); a thread preempted by the host holds up the step.
-    // The shares follow the threads' measured speeds (team_share()), so a core the host
-    // slows down gets fewer chunks; that changes no bit either.
+    // The shares follow the threads' measured speeds (plan_team_shares()), so a core the
+    // host slows down gets fewer chunks; that changes no bit either.
     plan_team_shares(nt);
     if (!store) handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
     handoff_signals_.reset(nt);
@@ -819,8 +819,7 @@ bool Simulation::pair_pass(double* drift_seconds) {
       auto keep_of = [&](int s) {
         return store ? nullptr : handoff_buf_.data() + static_cast<std::size_t>(s) * 4 * keep_stride;
       };
-      if (my_go) {
-      for (std::int64_t c = sh.c0; c < sh.c1; ++c) {
+      for (std::int64_t c = sh.c0; my_go && c < sh.c1; ++c) {
         if (t > 0 && c == sh.c0) {
           chunk(c, range_start(c + 1), keep_of(t));
           handoff_signals_.post(t);
@@ -829,13 +828,12 @@ bool Simulation::pair_pass(double* drift_seconds) {
           finish(c);
         }
       }
-      if (t + 1 < nth) {
+      if (my_go && t + 1 < nth) {
         const double w0 = omp_get_wtime();
         handoff_signals_.wait(t + 1);
         idle += omp_get_wtime() - w0;
         handoff(sh.c1, range_start(sh.c1 + 1), keep_of(t + 1));
         finish(sh.c1);
-      }
       }
       team_work_[t].seconds = omp_get_wtime() - t0 - idle;
       team_work_[t].chunks = sh.c1 - sh.c0;
