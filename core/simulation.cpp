@@ -358,34 +358,13 @@ bool Simulation::team_step_ok() const {
 
 void Simulation::drift() {
   const std::int64_t n = static_cast<std::int64_t>(p_.size());
-  const double dt = dt_, h = 0.5 * dt_;
-  const double gx = s_.gravity_x, gy = s_.gravity_y;
-  double* __restrict x = p_.x.data();
-  double* __restrict y = p_.y.data();
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict w = p_.omega.data();
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict mz = p_.moment.data();
-  const double* __restrict im = p_.inv_mass.data();
-  const double* __restrict ii = p_.inv_inertia.data();
-  const std::uint8_t* __restrict sl = sleeping_ > 0 ? asleep_.data() : nullptr;
   // Without sleeping, the forces are zeroed here, where they are read anyway, for the pair
   // pass to add to (with sleeping, quiet disks keep theirs: the pair pass zeroes the rest).
   const bool zero = !s_.sleep.enabled;
-  // Half kick and drift of particle i; returns its squared speed. Sleeping disks stay.
-  auto kick_drift = [=](std::int64_t i) {
-    if (sl != nullptr && sl[i]) return 0.0;
-    const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
-    vx[i] += h * (fx[i] * im[i] + gx * mobile);
-    vy[i] += h * (fy[i] * im[i] + gy * mobile);
-    w[i] += h * mz[i] * ii[i];
-    if (zero) fx[i] = fy[i] = mz[i] = 0.0;
-    x[i] += vx[i] * dt;
-    y[i] += vy[i] * dt;
-    return vx[i] * vx[i] + vy[i] * vy[i];
+  auto kick_drift = [this, zero](std::int64_t i0, std::int64_t i1) {
+    return zero ? kick_drift_block<false>(i0, i1) : kick_drift_block<true>(i0, i1);
   };
+  const auto blk = static_cast<std::int64_t>(kBlock);
   double v2max = 0.0;
   const bool parallel = n >= s_.parallel_min;  // see for_each_index()
   if (parallel && team_chunks(omp_get_max_threads())) {
@@ -402,37 +381,25 @@ void Simulation::drift() {
     team_drift_.run(omp_get_thread_num(), [&](int s, std::uint32_t k) {
       const TeamShare sh = team_share(s, nt);  // block k of share s
       const auto i0 = static_cast<std::int64_t>(sh.i0 + k * kBlock);
-      const auto i1 = std::min(i0 + static_cast<std::int64_t>(kBlock), static_cast<std::int64_t>(sh.i1));
-      if (zero) {
-        v2max = std::max(v2max, kick_drift_block(i0, i1));
-      } else {
-        for (std::int64_t i = i0; i < i1; ++i) v2max = std::max(v2max, kick_drift(i));
-      }
+      v2max = std::max(v2max, kick_drift(i0, std::min(i0 + blk, static_cast<std::int64_t>(sh.i1))));
     });
-  } else if (zero) {  // sleeping off: no disk is asleep
-    const std::int64_t nb = (n + static_cast<std::int64_t>(kBlock) - 1) / static_cast<std::int64_t>(kBlock);
-    if (parallel) {
-#pragma omp parallel for schedule(static) reduction(max : v2max)
-      for (std::int64_t b = 0; b < nb; ++b)
-        v2max = std::max(v2max, kick_drift_block(b * static_cast<std::int64_t>(kBlock),
-                                                 std::min(n, (b + 1) * static_cast<std::int64_t>(kBlock))));
-    } else {
-      v2max = kick_drift_block(0, n);
-    }
   } else if (parallel) {
+    const std::int64_t nb = (n + blk - 1) / blk;
 #pragma omp parallel for schedule(static) reduction(max : v2max)
-    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
+    for (std::int64_t b = 0; b < nb; ++b) v2max = std::max(v2max, kick_drift(b * blk, std::min(n, (b + 1) * blk)));
   } else {
-    for (std::int64_t i = 0; i < n; ++i) v2max = std::max(v2max, kick_drift(i));
+    v2max = kick_drift(0, n);
   }
-  max_disp_ += std::sqrt(v2max) * dt;
+  max_disp_ += std::sqrt(v2max) * dt_;
   forces_zeroed_ = zero;
   move_walls();
 }
 
-// Without sleeping (no disk is asleep): the half kick and drift of disks [i0, i1) as a plain
-// loop, which the compiler vectorises (the per-disk branches of drift()'s kick_drift() keep
-// that scalar), with the forces zeroed after; returns the largest squared speed [m^2/s^2].
+// Eqs. 1-2 for disks [i0, i1): the half kick, then the drift; returns the largest squared
+// speed [m^2/s^2]. Without sleeping (Sleep false: no disk is asleep) a plain loop that the
+// compiler vectorises, with the forces zeroed after; with sleeping, sleeping disks stay and
+// every disk keeps its force.
+template <bool Sleep>
 double Simulation::kick_drift_block(std::int64_t i0, std::int64_t i1) {
   const double dt = dt_, h = 0.5 * dt_;
   const double gx = s_.gravity_x, gy = s_.gravity_y;
@@ -446,18 +413,24 @@ double Simulation::kick_drift_block(std::int64_t i0, std::int64_t i1) {
   double* __restrict mz = p_.moment.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
+  const std::uint8_t* __restrict sl = Sleep && sleeping_ > 0 ? asleep_.data() : nullptr;
   double m = 0.0;
 #pragma omp simd reduction(max : m)
   for (std::int64_t i = i0; i < i1; ++i) {
+    if constexpr (Sleep) {
+      if (sl != nullptr && sl[i]) continue;
+    }
     const double mobile = im[i] > 0.0 ? 1.0 : 0.0;  // fixed particles keep their velocity
     const double ux = vx[i] + h * (fx[i] * im[i] + gx * mobile);
     const double uy = vy[i] + h * (fy[i] * im[i] + gy * mobile);
     vx[i] = ux;
     vy[i] = uy;
     om[i] += h * mz[i] * ii[i];
-    fx[i] = 0.0;
-    fy[i] = 0.0;
-    mz[i] = 0.0;
+    if constexpr (!Sleep) {
+      fx[i] = 0.0;
+      fy[i] = 0.0;
+      mz[i] = 0.0;
+    }
     x[i] += ux * dt;
     y[i] += uy * dt;
     const double v2 = ux * ux + uy * uy;
@@ -801,8 +774,8 @@ bool Simulation::pair_pass(double* drift_seconds) {
       if constexpr (Drift) {
         // Eqs. 1-2 for this thread's disks, then the test of step_impl() on the largest
         // speed of all (the same value, so the same answer, on every thread).
-        team_work_[t].v2 =
-            kick_drift_block(static_cast<std::int64_t>(sh.i0), static_cast<std::int64_t>(sh.i1));
+        team_work_[t].v2 = kick_drift_block<false>(static_cast<std::int64_t>(sh.i0),
+                                                   static_cast<std::int64_t>(sh.i1));
         const double w0 = omp_get_wtime();
 #pragma omp barrier
         const double w1 = omp_get_wtime();

@@ -233,6 +233,7 @@ class Simulation {
   template <ContactLaw L, bool Rolling, bool E>
   [[gnu::noinline]] void wall_contacts(std::size_t i, WallTally& t, double* wfx, double* wfy);
   void drift();
+  template <bool Sleep>
   [[gnu::noinline]] double kick_drift_block(std::int64_t i0, std::int64_t i1);
   void move_walls();
   void bond_pass();
