@@ -1067,7 +1067,14 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
   [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
                          e_ext = 0.0;
   double* sums = range_sums_.data() + static_cast<std::size_t>(r) * range_stride();
-  double* wfx = sums + kRangeEnergies;
+  // The wall reactions sum in a local array, stored to the range's slot at the end (same
+  // order, same bits). On a team the slot's cache line was last written by another core
+  // (zeroed before the pass), and a load from it stalls until the line comes over: summed
+  // in place, they cost ~10 us a step on 2 threads at 5k disks (bench/RESULTS.md).
+  constexpr int kLocalPolys = 16;
+  std::array<double, 2 * kLocalPolys> wloc{};
+  const bool local = npoly <= kLocalPolys;
+  double* wfx = local ? wloc.data() : sums + kRangeEnergies;
   double* wfy = wfx + npoly;
   for (std::size_t i = i0; i < i1; ++i) {
     if (quiet != nullptr && quiet[i]) {
@@ -1149,6 +1156,7 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
       }
     }
   }
+  if (local) std::copy(wloc.begin(), wloc.begin() + 2 * npoly, sums + kRangeEnergies);
   if constexpr (E) {
     sums[0] = e_dash;
     sums[1] = e_fric;
