@@ -623,9 +623,11 @@ bool Simulation::pair_pass(double* drift_seconds) {
         }, ofx, ofy);
     }
     if constexpr (E) {
-      blk_dashpot_[b] += e_dash;
-      blk_friction_[b] += e_fric;
-      blk_rolling_[b] += e_roll;
+      // Stores, not sums: sum_blocks() left the slots at 0, on one thread; on a team, a load
+      // here would wait for the line from that core (as in particle_range()).
+      blk_dashpot_[b] = e_dash;
+      blk_friction_[b] = e_fric;
+      blk_rolling_[b] = e_roll;
     }
   };
 
