@@ -292,7 +292,7 @@ void Simulation::dispatch(F&& f) {
 }
 
 void Simulation::step() {
-  dispatch([this]<ContactLaw L, bool R, bool E>() { step_impl<L, R, E>(); });
+  dispatch([this]<ContactLaw L, bool R, bool E>() { step_impl<L, R, E>(1); });
 }
 
 void Simulation::prepare() {
@@ -301,7 +301,9 @@ void Simulation::prepare() {
 }
 
 void Simulation::run(std::uint64_t n) {
-  for (std::uint64_t k = 0; k < n; ++k) step();
+  dispatch([this, n]<ContactLaw L, bool R, bool E>() {
+    for (std::uint64_t k = 0; k < n;) k += step_impl<L, R, E>(n - k);
+  });
 }
 
 template <ContactLaw L, bool Rolling, bool E>
@@ -318,21 +320,24 @@ void Simulation::evaluate_forces() {
 }
 
 template <ContactLaw L, bool Rolling, bool E>
-void Simulation::step_impl() {
+std::uint64_t Simulation::step_impl(std::uint64_t n) {
   if (!forces_ready_) evaluate_forces<L, Rolling, E>();
   const bool timed = s_.time_phases;
   const double t0 = timed ? omp_get_wtime() : 0.0;
   // Eqs. 1-2: half kick with F(t), then x(t+dt). Where the scene allows (team_step_ok()),
-  // in the parallel region of the pair pass, which then does the rest of the step as well
-  // unless the list must be rebuilt first (it returns false).
-  double drift_s = 0.0;  // the drift's part of that region [s]
-  const bool done = team_step_ok() ? pair_pass<L, Rolling, E, true, true>(&drift_s) : (drift(), false);
+  // in the parallel region of the pair pass, which then does the rest of the step, and of
+  // up to n steps, until the list must be rebuilt (it returns false after that drift).
+  TeamRun team;
+  const bool teamed = team_step_ok();
+  const bool whole = teamed ? pair_pass<L, Rolling, E, true, true>(n, &team) : (drift(), false);
   double t1 = timed ? omp_get_wtime() : 0.0;
-  if (done) {
-    stats_.seconds_drift += drift_s;
-    stats_.seconds_forces += t1 - t0 - drift_s;
-  } else {
-    stats_.seconds_drift += t1 - t0;
+  if (timed) {
+    const double d = teamed ? team.drift_seconds : t1 - t0;
+    stats_.seconds_drift += d;
+    stats_.seconds_forces += t1 - t0 - d;
+  }
+  std::uint64_t done = team.steps;
+  if (!whole) {  // one more step, drifted: its forces
     if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) {
       rebuild();
       const double t = timed ? omp_get_wtime() : 0.0;
@@ -344,11 +349,15 @@ void Simulation::step_impl() {
     pair_pass<L, Rolling, E, true>();  // pairs and attraction, then the particle pass with
                                        // the second half kick (eq. 3)
     if (timed) stats_.seconds_forces += omp_get_wtime() - t1;
+    ++done;
   }
   if (!bonds_.i.empty()) remove_failed_bonds();
   if (s_.sleep.enabled) sleep_update();
-  time_ += dt_;
-  ++stats_.steps;
+  for (std::uint64_t k = 0; k < done; ++k) {  // a sum per step: the same time as n step()s
+    time_ += dt_;
+    ++stats_.steps;
+  }
+  return done;
 }
 
 bool Simulation::team_step_ok() const {
@@ -454,7 +463,7 @@ void Simulation::move_walls() {
 }
 
 template <ContactLaw L, bool Rolling, bool E, bool Integrate, bool Drift>
-bool Simulation::pair_pass(double* drift_seconds) {
+bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
   // One flat loop over the listed pairs, in blocks of kBlock. The body is free of branches,
   // so the compiler vectorises it (SIMD over pairs, gathers for the particles); it writes
   // each pair's force and moments into a buffer (on the stack, or the list's out_* arrays
@@ -470,10 +479,11 @@ bool Simulation::pair_pass(double* drift_seconds) {
   // second half kick), fused into the chunks where they allow it (below), else as a pass
   // of its own.
   //
-  // Drift: the step's drift too, in the same parallel region (team_step_ok()): each thread
-  // drifts the disks it finishes, then, after a barrier, each decides from the largest speed
-  // of all (the same answer on every thread) whether the list must be rebuilt first; if so,
-  // nothing more is done and the call returns false.
+  // Drift: whole steps, up to `steps` of them, in one parallel region (team_step_ok()):
+  // each thread drifts the disks it finishes; at a barrier per step, the largest speed of
+  // all decides whether the list must be rebuilt first. If so, the region ends after that
+  // drift and the call returns false (run->steps steps done, the next one drifted);
+  // otherwise it returns true after `steps` steps. The caller books the steps' time.
   const std::size_t np = pairs_.size();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>((np + kBlock - 1) / kBlock);
@@ -738,10 +748,11 @@ bool Simulation::pair_pass(double* drift_seconds) {
   const int nt = omp_get_max_threads();
   const bool team = team_chunks(nt);
   if constexpr (Drift) {
-    if (!team) {  // callers check team_chunks() first: this is the same step without it
+    if (!team) {  // callers check team_chunks() first: this is one step without it
       drift();
       forces_zeroed_ = false;
       if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) return false;
+      if (run != nullptr) run->steps = 1;
     }
   }
   if (team) {
@@ -758,65 +769,100 @@ bool Simulation::pair_pass(double* drift_seconds) {
     // (they share a range); a thread preempted by the host holds up the step.
     // The shares follow the threads' measured speeds (plan_team_shares()), so a core the
     // host slows down gets fewer chunks; that changes no bit either.
+    //
+    // Drift: up to `steps` steps in the region. Each thread drifts the disks it has just
+    // finished: no other thread reads them any more in that step (thread t + 1 read range
+    // c1 of thread t in its first chunk, before the signal that thread t waited for). Then
+    // one barrier per step (step_sync_), whose last thread runs between(): the step's sums
+    // (particle_pass_end()) and the test of step_impl() on the largest speed of all, which
+    // ends the region when the list must be rebuilt first; and the shares for the next
+    // step, which may differ from those of the drift just done (the barrier is in between).
     plan_team_shares(nt);
     if (!store) handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
     handoff_signals_.reset(nt);
     team_work_.resize(static_cast<std::size_t>(nt));
     int team_size = nt;
-    double v2max = 0.0, drift_seconds_t0 = 0.0;  // as thread 0 saw it
-    bool go = true;
-    if constexpr (Drift) move_walls();
+    bool go = true;              // Drift: whether the step after the barrier runs
+    std::uint64_t complete = 0;  // Drift: steps whose sums between() has done
+    double drift_t0 = 0.0;       // Drift: thread 0's drifts with their barrier [s]
+    [[maybe_unused]] auto between = [&](std::uint64_t k, int nth) {
+      if (k > 0) {  // step k is complete on every thread
+        learn_team_speeds(nth);
+        particle_pass_end<E>(nchunk);
+        std::fill(range_sums_.begin(), range_sums_.end(), 0.0);
+        complete = k;
+      }
+      move_walls();  // with step k + 1's drift, just done
+      double v2all = 0.0;
+      for (int u = 0; u < nth; ++u) v2all = std::max(v2all, team_work_[u].v2);
+      go = !(needs_rebuild_ || (max_disp_ + std::sqrt(v2all) * dt) + wall_shift_ > 0.5 * skin_);
+      max_disp_ += std::sqrt(v2all) * dt;
+      if (go) {
+        plan_team_shares(nth);
+        handoff_signals_.reset(nth);
+      }
+    };
 #pragma omp parallel num_threads(nt)
     {
       const int t = omp_get_thread_num(), nth = omp_get_num_threads();
-      const double t0 = omp_get_wtime();
-      const TeamShare sh = team_share(t, nth);
-      double idle = 0.0;  // waiting for other threads [s]
-      bool my_go = true;
-      if constexpr (Drift) {
-        // Eqs. 1-2 for this thread's disks, then the test of step_impl() on the largest
-        // speed of all (the same value, so the same answer, on every thread).
-        team_work_[t].v2 = kick_drift_block<false>(static_cast<std::int64_t>(sh.i0),
-                                                   static_cast<std::int64_t>(sh.i1));
-        const double w0 = omp_get_wtime();
-#pragma omp barrier
-        const double w1 = omp_get_wtime();
-        double v2all = 0.0;
-        for (int u = 0; u < nth; ++u) v2all = std::max(v2all, team_work_[u].v2);
-        idle = w1 - w0;
-        my_go = !(needs_rebuild_ || (max_disp_ + std::sqrt(v2all) * dt) + wall_shift_ > 0.5 * skin_);
-        if (t == 0) {
-          v2max = v2all;
-          go = my_go;
-          drift_seconds_t0 = w1 - t0;
-        }
-      }
+      TeamShare sh = team_share(t, nth);
+      double t0 = omp_get_wtime();  // start of this thread's work in the step
+      double idle = 0.0;            // waiting for other threads [s]
+      [[maybe_unused]] double td = t0;  // start of its drift
       auto keep_of = [&](int s) {
         return store ? nullptr : handoff_buf_.data() + static_cast<std::size_t>(s) * 4 * keep_stride;
       };
-      for (std::int64_t c = sh.c0; my_go && c < sh.c1; ++c) {
-        if (t > 0 && c == sh.c0) {
-          chunk(c, range_start(c + 1), keep_of(t));
-          handoff_signals_.post(t);
-        } else {
-          chunk(c, 0, nullptr);
-          finish(c);
+      // Eqs. 1-2 for this thread's disks.
+      auto drift_mine = [&] {
+        team_work_[t].v2 = kick_drift_block<false>(static_cast<std::int64_t>(sh.i0),
+                                                   static_cast<std::int64_t>(sh.i1));
+      };
+      if constexpr (Drift) drift_mine();
+      for (std::uint64_t k = 0;;) {
+        if constexpr (Drift) {
+          const double w0 = omp_get_wtime();
+          team_work_[t].seconds = w0 - t0 - idle;
+          team_work_[t].chunks = sh.c1 - sh.c0;
+          step_sync_.arrive_and_wait(nth, [&] { between(k, nth); });
+          const double w1 = omp_get_wtime();
+          if (t == 0) drift_t0 += w1 - td;
+          if (!go) break;
+          sh = team_share(t, nth);
+          t0 = w1;
+          idle = 0.0;
         }
+        for (std::int64_t c = sh.c0; c < sh.c1; ++c) {
+          if (t > 0 && c == sh.c0) {
+            chunk(c, range_start(c + 1), keep_of(t));
+            handoff_signals_.post(t);
+          } else {
+            chunk(c, 0, nullptr);
+            finish(c);
+          }
+        }
+        if (t + 1 < nth) {
+          const double w0 = omp_get_wtime();
+          handoff_signals_.wait(t + 1);
+          idle += omp_get_wtime() - w0;
+          handoff(sh.c1, range_start(sh.c1 + 1), keep_of(t + 1));
+          finish(sh.c1);
+        }
+        ++k;
+        if (!Drift || k == steps) break;
+        td = omp_get_wtime();
+        drift_mine();
       }
-      if (my_go && t + 1 < nth) {
-        const double w0 = omp_get_wtime();
-        handoff_signals_.wait(t + 1);
-        idle += omp_get_wtime() - w0;
-        handoff(sh.c1, range_start(sh.c1 + 1), keep_of(t + 1));
-        finish(sh.c1);
+      if (!Drift || go) {
+        team_work_[t].seconds = omp_get_wtime() - t0 - idle;
+        team_work_[t].chunks = sh.c1 - sh.c0;
       }
-      team_work_[t].seconds = omp_get_wtime() - t0 - idle;
-      team_work_[t].chunks = sh.c1 - sh.c0;
       if (t == 0) team_size = nth;
     }
     if constexpr (Drift) {
-      max_disp_ += std::sqrt(v2max) * dt;
-      if (drift_seconds != nullptr && s_.time_phases) *drift_seconds = drift_seconds_t0;
+      if (run != nullptr) {
+        run->steps = go ? steps : complete;
+        run->drift_seconds = s_.time_phases ? drift_t0 : 0.0;
+      }
       if (!go) {
         forces_zeroed_ = true;
         return false;

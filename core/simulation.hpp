@@ -182,12 +182,18 @@ class Simulation {
  private:
   template <class F>
   void dispatch(F&& f);
+  /// Advances up to n >= 1 steps, as many as one parallel region can run; returns how many.
   template <ContactLaw L, bool Rolling, bool E>
-  void step_impl();
+  std::uint64_t step_impl(std::uint64_t n);
   template <ContactLaw L, bool Rolling, bool E>
   void evaluate_forces();
+  /// What pair_pass<.., Drift>() did: steps complete, and thread 0's time in drifts [s].
+  struct TeamRun {
+    std::uint64_t steps = 0;
+    double drift_seconds = 0.0;
+  };
   template <ContactLaw L, bool Rolling, bool E, bool Integrate, bool Drift = false>
-  bool pair_pass(double* drift_seconds = nullptr);
+  bool pair_pass(std::uint64_t steps = 1, TeamRun* run = nullptr);
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_pass();
   void particle_pass_begin();
@@ -315,6 +321,7 @@ class Simulation {
   // signal that they are ready.
   std::vector<double> handoff_buf_;
   TeamSignals handoff_signals_;
+  TeamBarrier step_sync_;  ///< between the steps of one region (pair_pass<.., Drift>)
   // Per thread: its work in the last team pair pass and its smoothed time per chunk [s]
   // (team_share(), learn_team_speeds(); timing only, no result depends on them), and the
   // largest speed after its drift (pair_pass<.., Drift>).

@@ -1,9 +1,11 @@
 #pragma once
-// A wait of one thread of an OpenMP team for another, where a barrier would hold up all of
-// them: on this project's 2-core machines a region's entry and exit cost ~3.4 us, a barrier
-// in it ~1.6 us more, a post and wait ~0.4 us (bench/team_sync_cost.cpp, bench/RESULTS.md).
-// One use per reset(), called before the parallel region; a thread that has spun a while
-// yields its core, for teams larger than the machine.
+// Synchronisation of an OpenMP team, cheaper than a region per step: on this project's
+// 2-core machines a region's entry and exit cost ~3.4 us, a barrier in it ~1.6 us more, a
+// post and wait ~0.4 us (bench/team_sync_cost.cpp, bench/RESULTS.md).
+// - TeamSignals: one thread waits for another, where a barrier would hold up all of them.
+// - TeamBarrier: a barrier whose last thread to arrive runs a serial part before the others
+//   go on: one wait, where an OpenMP barrier, a 'single' and its barrier take two.
+// A thread that has spun a while yields its core, for teams larger than the machine.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -44,6 +46,35 @@ class TeamSignals {
   std::unique_ptr<Flag[]> flags_;
   int capacity_ = 0;
   std::uint64_t use_ = 0;
+};
+
+/// A barrier for a team whose last thread to arrive runs serial() first: the others go on
+/// once it returns, and see everything written before the barrier and in serial().
+class TeamBarrier {
+ public:
+  TeamBarrier() = default;
+  // Between uses the count is 0 and only the generation differs: a copy starts anew.
+  TeamBarrier(const TeamBarrier&) {}
+  TeamBarrier& operator=(const TeamBarrier&) { return *this; }
+  ~TeamBarrier() = default;
+
+  /// Called by each of the n threads of a team; serial() runs on the last to arrive.
+  template <class F>
+  void arrive_and_wait(int n, F&& serial) {
+    const std::uint64_t g = gen_.load(std::memory_order_acquire);  // cannot move before all arrive
+    if (count_.fetch_add(1, std::memory_order_acq_rel) + 1 == n) {
+      count_.store(0, std::memory_order_relaxed);
+      serial();
+      gen_.store(g + 1, std::memory_order_release);
+      return;
+    }
+    for (unsigned k = 0; gen_.load(std::memory_order_acquire) == g; ++k)
+      if (k >= 1024) std::this_thread::yield();
+  }
+
+ private:
+  alignas(64) std::atomic<int> count_{0};
+  alignas(64) std::atomic<std::uint64_t> gen_{0};
 };
 
 }  // namespace runout::core

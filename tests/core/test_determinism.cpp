@@ -83,7 +83,9 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
 // scrambled order and never re-ordered, the partners of a row spread over the whole block,
 // and only chunks as large as half the list keep the parities apart (two chunks: one
 // thread). Either way the thread count changes nothing, bit for bit.
-static Final run_dense(int threads, bool scrambled) {
+// One step at a time (one_by_one), or all in one run(): run() keeps the team's region
+// open from one list rebuild to the next (Simulation::pair_pass<.., Drift>).
+static Final run_dense(int threads, bool scrambled, bool one_by_one = false) {
   omp_set_num_threads(threads);
   const Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
   const int nx = 60, ny = 40;
@@ -104,7 +106,13 @@ static Final run_dense(int threads, bool scrambled) {
   s.max_initial_overlap = 0.05;
   Simulation sim(p, w, table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
-  sim.run(300);
+  if (one_by_one)
+    for (int k = 0; k < 300; ++k) sim.step();
+  else
+    sim.run(300);
+  // Every step counted once: 300 sums of dt, each off by at most half an ulp of 0.06 s.
+  EXPECT_NEAR(sim.time(), 300 * 2e-4, 1e-12);
+  EXPECT_EQ(sim.stats().steps, 300u);
   return final_of(sim);
 }
 
@@ -125,6 +133,9 @@ TEST(Determinism, PairChunksGiveTheSameNumbersOnAnyThreadCount) {
     }
     EXPECT_EQ(a.x, c.x) << "result depends on the thread count (scrambled " << scrambled << ")";
     EXPECT_EQ(a.y, c.y);
+    const Final e = run_dense(2, scrambled, true);
+    EXPECT_EQ(c.x, e.x) << "run(300) and 300 step()s differ (scrambled " << scrambled << ")";
+    EXPECT_EQ(c.y, e.y);
     std::printf("[ measured ] scrambled %d: %zu pair blocks, %lld blocks per chunk\n", scrambled,
                 c.pair_blocks, static_cast<long long>(c.chunk_blocks));
   }

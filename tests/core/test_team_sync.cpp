@@ -31,3 +31,35 @@ TEST(TeamSync, SignalsShowWhatThePosterWrote) {
     EXPECT_EQ(unseen, 0) << nt << " threads";
   }
 }
+
+// Many barriers in one region (the pattern of Simulation::pair_pass<.., Drift>): the serial
+// part sees what every thread wrote before arriving, and every thread sees what the serial
+// part wrote, at each of 2000 uses, on 1 to 4 threads (more threads than this machine's 2
+// cores, where waiting threads must yield).
+TEST(TeamSync, BarrierSerialPartSeesAllAndIsSeenByAll) {
+  for (int nt : {1, 2, 3, 4}) {
+    runout::core::TeamBarrier bar;
+    std::vector<int> mine(static_cast<std::size_t>(nt) * 16, -1);  // a line per thread
+    int total = 0, serial_runs = 0, missed_in_serial = 0, unseen = 0;
+#pragma omp parallel num_threads(nt) reduction(+ : unseen)
+    {
+      const int t = omp_get_thread_num(), team = omp_get_num_threads();
+      for (int use = 0; use < 2000; ++use) {
+        mine[static_cast<std::size_t>(t) * 16] = use + t;
+        bar.arrive_and_wait(team, [&] {
+          int s = 0;
+          for (int u = 0; u < team; ++u) {
+            missed_in_serial += mine[static_cast<std::size_t>(u) * 16] != use + u;
+            s += mine[static_cast<std::size_t>(u) * 16];
+          }
+          total = s;
+          ++serial_runs;
+        });
+        unseen += total != use * team + team * (team - 1) / 2;
+      }
+    }
+    EXPECT_EQ(serial_runs, 2000) << nt << " threads";
+    EXPECT_EQ(missed_in_serial, 0) << nt << " threads";
+    EXPECT_EQ(unseen, 0) << nt << " threads";
+  }
+}
