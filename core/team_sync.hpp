@@ -25,7 +25,8 @@ class TeamSignals {
   TeamSignals& operator=(TeamSignals&&) noexcept = default;
   ~TeamSignals() = default;
 
-  /// Starts a use by a team of n. Not thread-safe: call before the parallel region.
+  /// Starts a use by a team of n. Not thread-safe: call before the parallel region, or
+  /// where no other thread of the team can use it (in the serial part of a TeamBarrier).
   void reset(int n) {
     if (n > capacity_) {
       flags_ = std::make_unique<Flag[]>(static_cast<std::size_t>(n));  // all 0 < use_
