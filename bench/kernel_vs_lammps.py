@@ -7,7 +7,10 @@ ratios of particle-steps per second, the 1 -> 2 thread speed-up, peak memory per
 and the front advance (max x of the particle centres, end minus start) after 5000 steps.
 
 usage: bench/kernel_vs_lammps.py [--sizes 5000 20000 80000] [--reps 3] [--steps 2000]
-                                 [--front-steps 5000] [--out bench/results/FILE.json]
+                                 [--front-steps 5000] [--pinned] [--out bench/results/FILE.json]
+--pinned adds, to each rep, runout on 1 thread pinned to each CPU in turn (taskset): on a
+shared host one vCPU can be much slower than another for minutes, and an unpinned 1-thread
+run lands on either, which moves the 1 -> 2 figure; these runs show both.
 Needs the data files from bench/lammps/prep.sh (made here if missing) and `lmp`, `mpirun`.
 """
 import argparse
@@ -44,8 +47,9 @@ def run_lammps(data_dir, n, law, steps, ranks):
     return {"seconds": loop, "psps": n * steps / loop, "max_x_start": xs[0], "max_x_end": xs[-1]}
 
 
-def run_runout(data_dir, n, law, steps, threads):
-    out = subprocess.run([str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
+def run_runout(data_dir, n, law, steps, threads, cpu=None):
+    pin = ["taskset", "-c", str(cpu)] if cpu is not None else []
+    out = subprocess.run(pin + [str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
                           "--law", law, "--steps", str(steps), "--threads", str(threads)],
                          check=True, capture_output=True, text=True).stdout
     d = json.loads(out)
@@ -63,6 +67,8 @@ def main():
     ap.add_argument("--steps", type=int, default=2000, help="steps of the timed runs")
     ap.add_argument("--front-steps", type=int, default=5000, help="steps of the front check")
     ap.add_argument("--data", type=Path, default=REPO / "build" / "bench-data")
+    ap.add_argument("--pinned", action="store_true",
+                    help="also run runout on 1 thread pinned to each CPU, every rep")
     ap.add_argument("--out", type=Path,
                     default=REPO / "bench" / "results" / f"kernel-{datetime.date.today()}.json")
     a = ap.parse_args()
@@ -89,11 +95,25 @@ def main():
             # so that they see the same machine state, in an order that rotates from rep to
             # rep: on this shared host the first job of a round tends to run faster.
             jobs = [("runout", 1), ("runout", 2), ("lammps", 1), ("lammps", 2)]
+            cpus = list(range(os.cpu_count() or 1)) if a.pinned else []
+            jobs += [(f"runout-cpu{k}", 1) for k in cpus]
             runs = {job: [] for job in jobs}
             for rep in range(a.reps):
-                for tool, threads in jobs[rep % 4:] + jobs[:rep % 4]:
-                    run = run_runout if tool == "runout" else run_lammps
-                    runs[(tool, threads)].append(run(a.data, n, law, a.steps, threads))
+                m = rep % len(jobs)
+                for tool, threads in jobs[m:] + jobs[:m]:
+                    if tool.startswith("runout-cpu"):
+                        r = run_runout(a.data, n, law, a.steps, 1, cpu=int(tool[len("runout-cpu"):]))
+                    else:
+                        run = run_runout if tool == "runout" else run_lammps
+                        r = run(a.data, n, law, a.steps, threads)
+                    runs[(tool, threads)].append(r)
+            for k in cpus:
+                pinned = runs[(f"runout-cpu{k}", 1)]
+                case[f"runout_psps_1_cpu{k}"] = statistics.median(r["psps"] for r in pinned)
+                case[f"runout_all_1_cpu{k}"] = [r["psps"] for r in pinned]
+                # 2 threads against 1 on this CPU, per rep (same minutes), median.
+                case[f"runout_speedup_vs_cpu{k}"] = statistics.median(
+                    r2["psps"] / r1["psps"] for r1, r2 in zip(pinned, runs[("runout", 2)]))
             for tool in ("runout", "lammps"):
                 # 1 -> 2 speed-up per rep (the two runs were minutes apart at most), median.
                 case[f"{tool}_speedup"] = statistics.median(
@@ -135,6 +155,12 @@ def main():
               f"({c['lammps_speedup']:.2f}) | "
               f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
               f"{df:+.2f} % |")
+    for c in results["cases"]:
+        pinned = sorted(k for k in c if k.startswith("runout_psps_1_cpu"))
+        if pinned:
+            print(f"- {c['particles']} {c['law']}, 1 thread pinned: " + ", ".join(
+                f"CPU {k[len('runout_psps_1_cpu'):]} {c[k]:.3g} (2T/this "
+                f"{c['runout_speedup_vs_cpu' + k[len('runout_psps_1_cpu'):]]:.2f})" for k in pinned))
 
 
 if __name__ == "__main__":
