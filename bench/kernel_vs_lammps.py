@@ -95,7 +95,7 @@ def main():
             # so that they see the same machine state, in an order that rotates from rep to
             # rep: on this shared host the first job of a round tends to run faster.
             jobs = [("runout", 1), ("runout", 2), ("lammps", 1), ("lammps", 2)]
-            cpus = list(range(os.cpu_count() or 1)) if a.pinned else []
+            cpus = sorted(os.sched_getaffinity(0)) if a.pinned else []  # CPUs we may use
             jobs += [(f"runout-cpu{k}", 1) for k in cpus]
             runs = {job: [] for job in jobs}
             for rep in range(a.reps):
