@@ -96,17 +96,20 @@ def main():
             # rep: on this shared host the first job of a round tends to run faster.
             jobs = [("runout", 1), ("runout", 2), ("lammps", 1), ("lammps", 2)]
             cpus = sorted(os.sched_getaffinity(0)) if a.pinned else []  # CPUs we may use
-            jobs += [(f"runout-cpu{k}", 1) for k in cpus]
+            pinned_to = {f"runout-cpu{k}": k for k in cpus}
+            jobs += [(tool, 1) for tool in pinned_to]
             runs = {job: [] for job in jobs}
             for rep in range(a.reps):
                 m = rep % len(jobs)
                 for tool, threads in jobs[m:] + jobs[:m]:
-                    if tool.startswith("runout-cpu"):
-                        r = run_runout(a.data, n, law, a.steps, 1, cpu=int(tool[len("runout-cpu"):]))
+                    if tool in pinned_to:
+                        r = run_runout(a.data, n, law, a.steps, 1, cpu=pinned_to[tool])
                     else:
                         run = run_runout if tool == "runout" else run_lammps
                         r = run(a.data, n, law, a.steps, threads)
                     runs[(tool, threads)].append(r)
+            if cpus:
+                case["pinned_cpus"] = cpus
             for k in cpus:
                 pinned = runs[(f"runout-cpu{k}", 1)]
                 case[f"runout_psps_1_cpu{k}"] = statistics.median(r["psps"] for r in pinned)
@@ -156,11 +159,10 @@ def main():
               f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
               f"{df:+.2f} % |")
     for c in results["cases"]:
-        pinned = sorted(k for k in c if k.startswith("runout_psps_1_cpu"))
-        if pinned:
+        if c.get("pinned_cpus"):
             print(f"- {c['particles']} {c['law']}, 1 thread pinned: " + ", ".join(
-                f"CPU {k[len('runout_psps_1_cpu'):]} {c[k]:.3g} (2T/this "
-                f"{c['runout_speedup_vs_cpu' + k[len('runout_psps_1_cpu'):]]:.2f})" for k in pinned))
+                f"CPU {k} {c[f'runout_psps_1_cpu{k}']:.3g} (2T/this {c[f'runout_speedup_vs_cpu{k}']:.2f})"
+                for k in c["pinned_cpus"]))
 
 
 if __name__ == "__main__":

@@ -338,7 +338,7 @@ std::uint64_t Simulation::step_impl(std::uint64_t n) {
   }
   std::uint64_t done = team.steps;
   if (!whole) {  // one more step, drifted: its forces
-    if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) {
+    if (rebuild_due()) {
       rebuild();
       const double t = timed ? omp_get_wtime() : 0.0;
       stats_.seconds_rebuild += t - t1;
@@ -358,6 +358,12 @@ std::uint64_t Simulation::step_impl(std::uint64_t n) {
     ++stats_.steps;
   }
   return done;
+}
+
+// The Verlet criterion: a disk may have moved more than half the skin since the last build
+// (walls included), or the store is stale.
+bool Simulation::rebuild_due() const {
+  return needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_;
 }
 
 bool Simulation::team_step_ok() const {
@@ -743,7 +749,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
   };
   if (fuse) {
     particle_pass_begin();
-    range_sums_.assign(static_cast<std::size_t>(nchunk) * range_stride(), 0.0);
+    range_sums_.resize(static_cast<std::size_t>(nchunk) * range_stride());  // each range writes its own
   }
   const int nt = omp_get_max_threads();
   const bool team = team_chunks(nt);
@@ -751,7 +757,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
     if (!team) {  // callers check team_chunks() first: this is one step without it
       drift();
       forces_zeroed_ = false;
-      if (needs_rebuild_ || max_disp_ + wall_shift_ > 0.5 * skin_) return false;
+      if (rebuild_due()) return false;
       if (run != nullptr) run->steps = 1;
     }
   }
@@ -789,14 +795,13 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if (k > 0) {  // step k is complete on every thread
         learn_team_speeds(nth);
         particle_pass_end<E>(nchunk);
-        std::fill(range_sums_.begin(), range_sums_.end(), 0.0);
         complete = k;
       }
       move_walls();  // with step k + 1's drift, just done
       double v2all = 0.0;
       for (int u = 0; u < nth; ++u) v2all = std::max(v2all, team_work_[u].v2);
-      go = !(needs_rebuild_ || (max_disp_ + std::sqrt(v2all) * dt) + wall_shift_ > 0.5 * skin_);
       max_disp_ += std::sqrt(v2all) * dt;
+      go = !rebuild_due();
       if (go) {
         plan_team_shares(nth);
         handoff_signals_.reset(nth);
@@ -809,6 +814,10 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       double t0 = omp_get_wtime();  // start of this thread's work in the step
       double idle = 0.0;            // waiting for other threads [s]
       [[maybe_unused]] double td = t0;  // start of its drift
+      auto note_work = [&](double now) {  // for learn_team_speeds()
+        team_work_[t].seconds = now - t0 - idle;
+        team_work_[t].chunks = sh.c1 - sh.c0;
+      };
       auto keep_of = [&](int s) {
         return store ? nullptr : handoff_buf_.data() + static_cast<std::size_t>(s) * 4 * keep_stride;
       };
@@ -820,9 +829,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if constexpr (Drift) drift_mine();
       for (std::uint64_t k = 0;;) {
         if constexpr (Drift) {
-          const double w0 = omp_get_wtime();
-          team_work_[t].seconds = w0 - t0 - idle;
-          team_work_[t].chunks = sh.c1 - sh.c0;
+          note_work(omp_get_wtime());
           step_sync_.arrive_and_wait(nth, [&] { between(k, nth); });
           const double w1 = omp_get_wtime();
           if (t == 0) drift_t0 += w1 - td;
@@ -852,10 +859,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         td = omp_get_wtime();
         drift_mine();
       }
-      if (!Drift || go) {
-        team_work_[t].seconds = omp_get_wtime() - t0 - idle;
-        team_work_[t].chunks = sh.c1 - sh.c0;
-      }
+      if (!Drift || go) note_work(omp_get_wtime());
       if (t == 0) team_size = nth;
     }
     if constexpr (Drift) {
@@ -1061,7 +1065,7 @@ void Simulation::particle_pass() {
   particle_pass_begin();
   const std::size_t n = p_.size();
   const std::int64_t nb = static_cast<std::int64_t>(block_count(n));
-  range_sums_.assign(static_cast<std::size_t>(nb) * range_stride(), 0.0);
+  range_sums_.resize(static_cast<std::size_t>(nb) * range_stride());  // each range writes its own
   for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     particle_range<L, Rolling, E, Integrate>(static_cast<std::size_t>(b) * kBlock,
                                              std::min(n, static_cast<std::size_t>(b + 1) * kBlock), b);
@@ -1114,16 +1118,18 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
   const bool cache = s_.sleep.enabled;
   [[maybe_unused]] double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0, e_damp = 0.0, e_wall = 0.0,
                          e_ext = 0.0;
+  // The range's slot: written whole here (its energies with E; particle_pass_end() reads
+  // them only then), so nobody zeroes it before. The wall reactions sum in a local array,
+  // stored at the end (same order, same bits): summed in place in a slot last written by
+  // another core, they cost ~10 us a step on 2 threads at 5k disks (bench/RESULTS.md), each
+  // range's first load waiting for the line.
   double* sums = range_sums_.data() + static_cast<std::size_t>(r) * range_stride();
-  // The wall reactions sum in a local array, stored to the range's slot at the end (same
-  // order, same bits). On a team the slot's cache line was last written by another core
-  // (zeroed before the pass), and a load from it stalls until the line comes over: summed
-  // in place, they cost ~10 us a step on 2 threads at 5k disks (bench/RESULTS.md).
   constexpr int kLocalPolys = 16;
   std::array<double, 2 * kLocalPolys> wloc{};
   const bool local = npoly <= kLocalPolys;
   double* wfx = local ? wloc.data() : sums + kRangeEnergies;
   double* wfy = wfx + npoly;
+  if (!local) std::fill(wfx, wfx + 2 * npoly, 0.0);
   for (std::size_t i = i0; i < i1; ++i) {
     if (quiet != nullptr && quiet[i]) {
       if (sleep_wpoly_[i] >= 0) {

@@ -219,6 +219,8 @@ class Simulation {
   /// Whether the step's drift can run in the pair pass's region (pair_pass<.., Drift>):
   /// no pass comes between them (pore water, bonds) and no disk sleeps.
   [[nodiscard]] bool team_step_ok() const;
+  /// Whether the contact store must be rebuilt before the next force pass.
+  [[nodiscard]] bool rebuild_due() const;
   /// Thread t's share of the team pair pass: the chunks [c0, c1), and the particles
   /// [i0, i1) whose particle pass it does; drift() gives them to it too, so a disk's data
   /// stay in one core's cache from step to step.

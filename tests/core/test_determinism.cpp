@@ -15,6 +15,7 @@ using namespace runout::test;
 namespace {
 struct Final {
   std::vector<double> x, y;  // by particle id
+  double time = 0.0;         // simulated [s]
   std::int64_t chunk_blocks = 0;  // pair blocks per chunk of the pair pass at the end
   std::size_t pair_blocks = 0;    // blocks of Simulation::kBlock pairs
 };
@@ -23,6 +24,7 @@ struct Final {
 Final final_of(const Simulation& sim) {
   Final f;
   f.chunk_blocks = sim.stats().pair_chunk_blocks;
+  f.time = sim.time();
   f.pair_blocks = (sim.pairs().size() + Simulation::kBlock - 1) / Simulation::kBlock;
   f.x.resize(sim.particles().size());
   f.y.resize(sim.particles().size());
@@ -110,8 +112,9 @@ static Final run_dense(int threads, bool scrambled, bool one_by_one = false) {
     for (int k = 0; k < 300; ++k) sim.step();
   else
     sim.run(300);
-  // Every step counted once: 300 sums of dt, each off by at most half an ulp of 0.06 s.
-  EXPECT_NEAR(sim.time(), 300 * 2e-4, 1e-12);
+  // Every step counted once: 300 sums of dt, each off by at most half an ulp of 0.06 s
+  // (2^-58 s), 1.04e-15 s in all.
+  EXPECT_NEAR(sim.time(), 300 * 2e-4, 1.05e-15);
   EXPECT_EQ(sim.stats().steps, 300u);
   return final_of(sim);
 }
@@ -136,6 +139,7 @@ TEST(Determinism, PairChunksGiveTheSameNumbersOnAnyThreadCount) {
     const Final e = run_dense(2, scrambled, true);
     EXPECT_EQ(c.x, e.x) << "run(300) and 300 step()s differ (scrambled " << scrambled << ")";
     EXPECT_EQ(c.y, e.y);
+    EXPECT_EQ(c.time, e.time) << "run(300) books another time than 300 step()s";
     std::printf("[ measured ] scrambled %d: %zu pair blocks, %lld blocks per chunk\n", scrambled,
                 c.pair_blocks, static_cast<long long>(c.chunk_blocks));
   }
