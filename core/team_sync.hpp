@@ -5,13 +5,43 @@
 // - TeamSignals: one thread waits for another, where a barrier would hold up all of them.
 // - TeamBarrier: a barrier whose last thread to arrive runs a serial part before the others
 //   go on: one wait, where an OpenMP barrier, a 'single' and its barrier take two.
-// A thread that has spun a while yields its core, for teams larger than the machine.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <thread>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace runout::core {
+
+/// Returns once done() holds. Spins first, with the CPU's pause hint between tests, for up
+/// to kSpinMicroseconds; then yields its core between tests, for teams larger than the
+/// machine. The spin is timed, not counted: a test costs 0.4 ns without the hint and 20 ns
+/// with it on this project's machines, and it differs between CPUs. On those machines (a
+/// paravirtualised guest) a yield is a system call of microseconds: yielding after 1024
+/// plain tests (0.4 us) put such calls on the critical path of every step that waited
+/// (bench/RESULTS.md, run 25).
+template <class Done>
+inline void spin_until(Done&& done) {
+  constexpr int kTestsPerClockRead = 64;
+  constexpr auto kSpinMicroseconds = std::chrono::microseconds(50);
+  auto spin = [&done] {
+    for (int k = 0; k < kTestsPerClockRead; ++k) {
+      if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      _mm_pause();
+#endif
+    }
+    return false;
+  };
+  if (spin()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < kSpinMicroseconds)
+    if (spin()) return;
+  while (!done()) std::this_thread::yield();
+}
 
 /// One flag per thread: post(s) by thread s, wait(s) by another thread, which then sees
 /// everything thread s wrote before post(s).
@@ -36,8 +66,7 @@ class TeamSignals {
   }
   void post(int s) { flags_[s].use.store(use_, std::memory_order_release); }
   void wait(int s) const {
-    for (unsigned k = 0; flags_[s].use.load(std::memory_order_acquire) != use_; ++k)
-      if (k >= 1024) std::this_thread::yield();
+    spin_until([&] { return flags_[s].use.load(std::memory_order_acquire) == use_; });
   }
 
  private:
@@ -69,8 +98,7 @@ class TeamBarrier {
       gen_.store(g + 1, std::memory_order_release);
       return;
     }
-    for (unsigned k = 0; gen_.load(std::memory_order_acquire) == g; ++k)
-      if (k >= 1024) std::this_thread::yield();
+    spin_until([&] { return gen_.load(std::memory_order_acquire) != g; });
   }
 
  private:
