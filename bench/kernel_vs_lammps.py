@@ -7,10 +7,15 @@ ratios of particle-steps per second, the 1 -> 2 thread speed-up, peak memory per
 and the front advance (max x of the particle centres, end minus start) after 5000 steps.
 
 usage: bench/kernel_vs_lammps.py [--sizes 5000 20000 80000] [--reps 3] [--steps 2000]
-                                 [--front-steps 5000] [--pinned] [--out bench/results/FILE.json]
+                                 [--front-steps 5000] [--pinned] [--twins]
+                                 [--out bench/results/FILE.json]
 --pinned adds, to each rep, runout on 1 thread pinned to each CPU in turn (taskset): on a
 shared host one vCPU can be much slower than another for minutes, and an unpinned 1-thread
 run lands on either, which moves the 1 -> 2 figure; these runs show both.
+--twins adds, to each rep, two independent 1-thread runouts at once, one pinned to each of
+the first two CPUs: their summed rate over the 1-thread rate of the same rep is what the
+machine gives two threads with no synchronisation at all (the host's 1 -> 2 ceiling; on a
+shared host a busy vCPU can slow the other).
 Needs the data files from bench/lammps/prep.sh (made here if missing) and `lmp`, `mpirun`.
 """
 import argparse
@@ -59,6 +64,19 @@ def run_runout(data_dir, n, law, steps, threads, cpu=None):
             "phases": {k: d[f"seconds_{k}"] for k in ("drift", "rebuild", "forces")}}
 
 
+def run_runout_twins(data_dir, n, law, steps, cpus):
+    """Two 1-thread runs at once, pinned to cpus[0] and cpus[1]; their summed rate."""
+    cmds = [["taskset", "-c", str(c), str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
+             "--law", law, "--steps", str(steps), "--threads", "1"] for c in cpus[:2]]
+    procs = [subprocess.Popen(c, stdout=subprocess.PIPE, text=True) for c in cmds]
+    outs = [p.communicate()[0] for p in procs]
+    for c, p in zip(cmds, procs):
+        if p.returncode != 0:
+            raise subprocess.CalledProcessError(p.returncode, c)
+    rates = [json.loads(o)["particle_steps_per_second"] for o in outs]
+    return {"psps": sum(rates), "each": rates}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[5000, 20000, 80000])
@@ -69,6 +87,8 @@ def main():
     ap.add_argument("--data", type=Path, default=REPO / "build" / "bench-data")
     ap.add_argument("--pinned", action="store_true",
                     help="also run runout on 1 thread pinned to each CPU, every rep")
+    ap.add_argument("--twins", action="store_true",
+                    help="also run two 1-thread runouts at once on two CPUs, every rep")
     ap.add_argument("--out", type=Path,
                     default=REPO / "bench" / "results" / f"kernel-{datetime.date.today()}.json")
     a = ap.parse_args()
@@ -98,12 +118,19 @@ def main():
             cpus = sorted(os.sched_getaffinity(0)) if a.pinned else []  # CPUs we may use
             pinned_to = {f"runout-cpu{k}": k for k in cpus}
             jobs += [(tool, 1) for tool in pinned_to]
+            twin_cpus = sorted(os.sched_getaffinity(0))[:2] if a.twins else []
+            if a.twins and len(twin_cpus) < 2:
+                sys.exit("error: --twins needs two CPUs, this process may use one")
+            if twin_cpus:
+                jobs.append(("runout-twins", 1))
             runs = {job: [] for job in jobs}
             for rep in range(a.reps):
                 m = rep % len(jobs)
                 for tool, threads in jobs[m:] + jobs[:m]:
                     if tool in pinned_to:
                         r = run_runout(a.data, n, law, a.steps, 1, cpu=pinned_to[tool])
+                    elif tool == "runout-twins":
+                        r = run_runout_twins(a.data, n, law, a.steps, twin_cpus)
                     else:
                         run = run_runout if tool == "runout" else run_lammps
                         r = run(a.data, n, law, a.steps, threads)
@@ -117,6 +144,16 @@ def main():
                 # 2 threads against 1 on this CPU, per rep (same minutes), median.
                 case[f"runout_speedup_vs_cpu{k}"] = statistics.median(
                     r2["psps"] / r1["psps"] for r1, r2 in zip(pinned, runs[("runout", 2)]))
+            if twin_cpus:
+                twins = runs[("runout-twins", 1)]
+                case["twin_cpus"] = twin_cpus
+                case["twins_all"] = [r["each"] for r in twins]
+                # Two independent jobs against one, per rep, median: the host's ceiling.
+                case["twins_ceiling"] = statistics.median(
+                    r2["psps"] / r1["psps"] for r1, r2 in zip(runs[("runout", 1)], twins))
+                # The 2-thread run against the two jobs of the same rep.
+                case["runout_2_of_twins"] = statistics.median(
+                    r2["psps"] / rt["psps"] for rt, r2 in zip(twins, runs[("runout", 2)]))
             for tool in ("runout", "lammps"):
                 # 1 -> 2 speed-up per rep (the two runs were minutes apart at most), median.
                 case[f"{tool}_speedup"] = statistics.median(
@@ -163,6 +200,11 @@ def main():
             print(f"- {c['particles']} {c['law']}, 1 thread pinned: " + ", ".join(
                 f"CPU {k} {c[f'runout_psps_1_cpu{k}']:.3g} (2T/this {c[f'runout_speedup_vs_cpu{k}']:.2f})"
                 for k in c["pinned_cpus"]))
+        if c.get("twin_cpus"):
+            print(f"- {c['particles']} {c['law']}, two 1-thread jobs at once on CPUs "
+                  f"{c['twin_cpus']}: {c['twins_ceiling']:.2f} x one job (runout 1->2 "
+                  f"{c['runout_speedup']:.2f}, LAMMPS {c['lammps_speedup']:.2f}); "
+                  f"runout 2T = {c['runout_2_of_twins']:.2f} of the two jobs")
 
 
 if __name__ == "__main__":
