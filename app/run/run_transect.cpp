@@ -267,9 +267,20 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
       r.stop_reason = "step limit";
       break;
     }
-    if (trigger.ramping(t_after())) trigger.apply(sim, t_after());
-    sim.step();
-    ++step;
+    // Up to the next record, snapshot, step limit or the end in one call: run() keeps a
+    // team of threads in one parallel region from one list build to the next, where the
+    // scene allows it, and gives the same numbers as that many step()s. One step at a time
+    // while the trigger ramps (it acts between steps).
+    std::uint64_t k = 1;
+    if (trigger.ramping(t_after())) {
+      trigger.apply(sim, t_after());
+    } else {
+      k = std::min(every - step % every, total - step);
+      if (next_snap < snap_steps.size()) k = std::min(k, snap_steps[next_snap] - step);
+      if (control.stop_after_steps > 0) k = std::min(k, step_start + control.stop_after_steps - step);
+    }
+    sim.run(k);
+    step += k;
     if (step % every == 0) {
       const std::size_t before = r.escaped;
       r.escaped_kinetic_J += freeze_escaped(sim, ro.x_begin_m, ro.x_end_m, y_floor, r.escaped);
