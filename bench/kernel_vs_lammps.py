@@ -115,12 +115,13 @@ def main():
             # so that they see the same machine state, in an order that rotates from rep to
             # rep: on this shared host the first job of a round tends to run faster.
             jobs = [("runout", 1), ("runout", 2), ("lammps", 1), ("lammps", 2)]
-            cpus = sorted(os.sched_getaffinity(0)) if a.pinned else []  # CPUs we may use
+            allowed = sorted(os.sched_getaffinity(0))  # the CPUs this process may use
+            cpus = allowed if a.pinned else []
             pinned_to = {f"runout-cpu{k}": k for k in cpus}
             jobs += [(tool, 1) for tool in pinned_to]
-            twin_cpus = sorted(os.sched_getaffinity(0))[:2] if a.twins else []
+            twin_cpus = allowed[:2] if a.twins else []
             if a.twins and len(twin_cpus) < 2:
-                sys.exit("error: --twins needs two CPUs, this process may use one")
+                sys.exit(f"error: --twins needs two CPUs; this process may use only {allowed}")
             if twin_cpus:
                 jobs.append(("runout-twins", 1))
             runs = {job: [] for job in jobs}
