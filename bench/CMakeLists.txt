@@ -5,3 +5,6 @@ target_link_libraries(runout_micro_kernel PRIVATE runout::core runout::options b
 # What a region, a barrier and the kernel's own team waits cost (core/team_sync.hpp).
 add_executable(runout_team_sync_cost team_sync_cost.cpp)
 target_link_libraries(runout_team_sync_cost PRIVATE runout::core)
+# A sparse scene (fewer than parallel_min pairs) on 1 thread and on a team.
+add_executable(runout_sparse_team sparse_team.cpp)
+target_link_libraries(runout_sparse_team PRIVATE runout::core)

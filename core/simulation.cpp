@@ -398,7 +398,12 @@ void Simulation::drift() {
       const auto i0 = static_cast<std::int64_t>(sh.i0 + k * kBlock);
       v2max = std::max(v2max, kick_drift(i0, std::min(i0 + blk, static_cast<std::int64_t>(sh.i1))));
     });
-  } else if (parallel) {
+  } else if (parallel && !fused_particle_pass()) {
+    // The particle pass ran in blocks on the threads (particle_pass()): the same split.
+    // Fused into a pair pass on one thread, it left every disk in thread 0's cache, and a
+    // drift on two threads cost more than on one: a sparse 5000-disk scene with fewer
+    // than parallel_min pairs ran at 75.6 us a step on 2 threads, 62.3 on 1
+    // (bench/RESULTS.md, run 25).
     const std::int64_t nb = (n + blk - 1) / blk;
 #pragma omp parallel for schedule(static) reduction(max : v2max)
     for (std::int64_t b = 0; b < nb; ++b) v2max = std::max(v2max, kick_drift(b * blk, std::min(n, (b + 1) * blk)));
@@ -743,7 +748,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
   // and c only (chunk c-2 ends below them, chunk c+1 starts above). So range c is complete
   // once chunks c-1 and c are done, and is passed on then, while its data are in cache. Per
   // disk the work is that of particle_pass(); the sums go by range, in range order.
-  const bool fuse = chunk_blocks_ > 0 && nchunk >= 3;
+  const bool fuse = fused_particle_pass();
   auto finish = [&](std::int64_t c) {
     particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), c);
   };
@@ -899,6 +904,8 @@ std::size_t Simulation::range_start(std::int64_t c) const {
 bool Simulation::team_pair_pass() const {
   return chunk_blocks_ > 0 && static_cast<std::int64_t>(pairs_.size()) >= s_.parallel_min;
 }
+
+bool Simulation::fused_particle_pass() const { return chunk_blocks_ > 0 && chunk_count() >= 3; }
 
 bool Simulation::team_chunks(int nt) const {
   return team_pair_pass() && nt > 1 && chunk_count() >= 2 * nt;

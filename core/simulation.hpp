@@ -216,6 +216,8 @@ class Simulation {
   [[nodiscard]] bool team_pair_pass() const;
   /// Whether a team of nt runs the pair pass: team_pair_pass(), nt > 1, two chunks a thread.
   [[nodiscard]] bool team_chunks(int nt) const;
+  /// Whether the pair pass does the particle pass too, range by range (pair_pass()).
+  [[nodiscard]] bool fused_particle_pass() const;
   /// Whether the step's drift can run in the pair pass's region (pair_pass<.., Drift>):
   /// no pass comes between them (pore water, bonds) and no disk sleeps.
   [[nodiscard]] bool team_step_ok() const;
