@@ -402,8 +402,8 @@ void Simulation::drift() {
     // The particle pass ran in blocks on the threads (particle_pass()): the same split.
     // Fused into a pair pass on one thread, it left every disk in thread 0's cache, and a
     // drift on two threads cost more than on one: a sparse 5000-disk scene with fewer
-    // than parallel_min pairs ran at 75.6 us a step on 2 threads, 62.3 on 1
-    // (bench/RESULTS.md, run 25).
+    // than parallel_min pairs ran 17-21 % slower on 2 threads than on 1
+    // (build/bin/runout_sparse_team, bench/RESULTS.md).
     const std::int64_t nb = (n + blk - 1) / blk;
 #pragma omp parallel for schedule(static) reduction(max : v2max)
     for (std::int64_t b = 0; b < nb; ++b) v2max = std::max(v2max, kick_drift(b * blk, std::min(n, (b + 1) * blk)));
