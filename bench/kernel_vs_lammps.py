@@ -52,10 +52,15 @@ def run_lammps(data_dir, n, law, steps, ranks):
     return {"seconds": loop, "psps": n * steps / loop, "max_x_start": xs[0], "max_x_end": xs[-1]}
 
 
-def run_runout(data_dir, n, law, steps, threads, cpu=None):
+def runout_cmd(data_dir, n, law, steps, threads, cpu=None):
+    """`runout bench` on the scene of N disks, pinned to cpu (taskset) when given."""
     pin = ["taskset", "-c", str(cpu)] if cpu is not None else []
-    out = subprocess.run(pin + [str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
-                          "--law", law, "--steps", str(steps), "--threads", str(threads)],
+    return pin + [str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
+                  "--law", law, "--steps", str(steps), "--threads", str(threads)]
+
+
+def run_runout(data_dir, n, law, steps, threads, cpu=None):
+    out = subprocess.run(runout_cmd(data_dir, n, law, steps, threads, cpu),
                          check=True, capture_output=True, text=True).stdout
     d = json.loads(out)
     return {"seconds": d["seconds"], "psps": d["particle_steps_per_second"],
@@ -66,8 +71,7 @@ def run_runout(data_dir, n, law, steps, threads, cpu=None):
 
 def run_runout_twins(data_dir, n, law, steps, cpus):
     """Two 1-thread runs at once, pinned to cpus[0] and cpus[1]; their summed rate."""
-    cmds = [["taskset", "-c", str(c), str(RUNOUT), "bench", "--data", str(data_dir / f"block_{n}.data"),
-             "--law", law, "--steps", str(steps), "--threads", "1"] for c in cpus[:2]]
+    cmds = [runout_cmd(data_dir, n, law, steps, 1, cpu=c) for c in cpus[:2]]
     procs = [subprocess.Popen(c, stdout=subprocess.PIPE, text=True) for c in cmds]
     outs = [p.communicate()[0] for p in procs]
     for c, p in zip(cmds, procs):
