@@ -8,3 +8,7 @@ target_link_libraries(runout_team_sync_cost PRIVATE runout::core)
 # A sparse scene (fewer than parallel_min pairs) on 1 thread and on a team.
 add_executable(runout_sparse_team sparse_team.cpp)
 target_link_libraries(runout_sparse_team PRIVATE runout::core)
+# The host's core-to-core round trip of a cache line (recorded by kernel_vs_lammps.py).
+find_package(Threads REQUIRED)
+add_executable(runout_core_to_core core_to_core.cpp)
+target_link_libraries(runout_core_to_core PRIVATE Threads::Threads)

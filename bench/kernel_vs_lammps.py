@@ -12,6 +12,9 @@ usage: bench/kernel_vs_lammps.py [--sizes 5000 20000 80000] [--reps 3] [--steps 
 --pinned adds, to each rep, runout on 1 thread pinned to each CPU in turn (taskset): on a
 shared host one vCPU can be much slower than another for minutes, and an unpinned 1-thread
 run lands on either, which moves the 1 -> 2 figure; these runs show both.
+Each rep also records the host's core-to-core round trip of a cache line before and after
+it (build/bin/runout_core_to_core): on a shared host it moves from minute to minute, and the
+2-thread runs pay it at every step's synchronisation.
 --twins adds, to each rep, two independent 1-thread runouts at once, one pinned to each of
 the first two CPUs: their summed rate over the 1-thread rate of the same rep is what the
 machine gives two threads with no synchronisation at all (the host's 1 -> 2 ceiling; on a
@@ -33,6 +36,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 DECKS = Path(os.environ.get("LAMMPS_DECKS", REPO.parent / "shared" / "bench" / "lammps"))
 RUNOUT = REPO / "build" / "bin" / "runout"
+CORE_TO_CORE = REPO / "build" / "bin" / "runout_core_to_core"
 
 
 def run_lammps(data_dir, n, law, steps, ranks):
@@ -81,6 +85,14 @@ def run_runout_twins(data_dir, n, law, steps, cpus):
     return {"psps": sum(rates), "each": rates}
 
 
+def core_to_core_ns():
+    """The host's cache-line round trip between the first two CPUs now [ns] (None on one)."""
+    if len(os.sched_getaffinity(0)) < 2:
+        return None
+    out = subprocess.run([str(CORE_TO_CORE)], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["round_trip_ns"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[5000, 20000, 80000])
@@ -99,8 +111,9 @@ def main():
     for tool in ("lmp", "mpirun"):
         if shutil.which(tool) is None:
             sys.exit(f"error: '{tool}' not found: run scripts/setup.sh --bench")
-    if not RUNOUT.exists():
-        sys.exit(f"error: {RUNOUT} not found: run make build")
+    for exe in (RUNOUT, CORE_TO_CORE):
+        if not exe.exists():
+            sys.exit(f"error: {exe} not found: run make build")
     a.data.mkdir(parents=True, exist_ok=True)
     missing = [n for n in a.sizes if not (a.data / f"block_{n}.data").exists()]
     if missing:
@@ -129,8 +142,10 @@ def main():
             if twin_cpus:
                 jobs.append(("runout-twins", 1))
             runs = {job: [] for job in jobs}
+            latency = []  # per rep: the core-to-core round trip before and after it [ns]
             for rep in range(a.reps):
                 m = rep % len(jobs)
+                latency.append([core_to_core_ns()])
                 for tool, threads in jobs[m:] + jobs[:m]:
                     if tool in pinned_to:
                         r = run_runout(a.data, n, law, a.steps, 1, cpu=pinned_to[tool])
@@ -140,6 +155,13 @@ def main():
                         run = run_runout if tool == "runout" else run_lammps
                         r = run(a.data, n, law, a.steps, threads)
                     runs[(tool, threads)].append(r)
+                latency[-1].append(core_to_core_ns())
+            # The team's waits and its reads of the other thread's disks go through such
+            # transfers, so the 1 -> 2 figure of a rep is read against the round trip of
+            # its minutes (bench/RESULTS.md, run 26).
+            case["core_to_core_ns"] = latency
+            case["runout_speedup_all"] = [
+                r2["psps"] / r1["psps"] for r1, r2 in zip(runs[("runout", 1)], runs[("runout", 2)])]
             if cpus:
                 case["pinned_cpus"] = cpus
             for k in cpus:
@@ -201,6 +223,11 @@ def main():
               f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
               f"{df:+.2f} % |")
     for c in results["cases"]:
+        if c["core_to_core_ns"] and c["core_to_core_ns"][0][0] is not None:
+            print(f"- {c['particles']} {c['law']}, per rep: core-to-core round trip before/after "
+                  f"[ns], runout 1->2: " + "; ".join(
+                      f"{lat[0]:.0f}/{lat[1]:.0f} {sp:.2f}"
+                      for lat, sp in zip(c["core_to_core_ns"], c["runout_speedup_all"])))
         if c.get("pinned_cpus"):
             print(f"- {c['particles']} {c['law']}, 1 thread pinned: " + ", ".join(
                 f"CPU {k} {c[f'runout_psps_1_cpu{k}']:.3g} (2T/this {c[f'runout_speedup_vs_cpu{k}']:.2f})"
