@@ -160,8 +160,6 @@ def main():
             # transfers, so the 1 -> 2 figure of a rep is read against the round trip of
             # its minutes (bench/RESULTS.md, run 26).
             case["core_to_core_ns"] = latency
-            case["runout_speedup_all"] = [
-                r2["psps"] / r1["psps"] for r1, r2 in zip(runs[("runout", 1)], runs[("runout", 2)])]
             if cpus:
                 case["pinned_cpus"] = cpus
             for k in cpus:
@@ -183,8 +181,9 @@ def main():
                     r2["psps"] / rt["psps"] for rt, r2 in zip(twins, runs[("runout", 2)]))
             for tool in ("runout", "lammps"):
                 # 1 -> 2 speed-up per rep (the two runs were minutes apart at most), median.
-                case[f"{tool}_speedup"] = statistics.median(
-                    r2["psps"] / r1["psps"] for r1, r2 in zip(runs[(tool, 1)], runs[(tool, 2)]))
+                case[f"{tool}_speedup_all"] = [
+                    r2["psps"] / r1["psps"] for r1, r2 in zip(runs[(tool, 1)], runs[(tool, 2)])]
+                case[f"{tool}_speedup"] = statistics.median(case[f"{tool}_speedup_all"])
             for threads in (1, 2):
                 ours, peer = runs[("runout", threads)], runs[("lammps", threads)]
                 case[f"runout_psps_{threads}"] = statistics.median(r["psps"] for r in ours)
