@@ -125,6 +125,7 @@ int run_bench(const BenchOptions& o) {
       {"seconds_rebuild", sim.stats().seconds_rebuild},
       {"seconds_drift", sim.stats().seconds_drift},
       {"seconds_forces", sim.stats().seconds_forces},
+      {"team_steps_undone", sim.stats().team_steps_undone},
       {"pairs_listed", sim.pairs().size()},
       {"contacts_end", sim.contact_count()},
   };

@@ -459,6 +459,12 @@ double Simulation::kick_drift_block(std::int64_t i0, std::int64_t i1) {
   return m;
 }
 
+bool Simulation::walls_move() const {
+  for (int k = 0; k < w_.polyline_count(); ++k)
+    if (w_.velocity_x[k] != 0.0 || w_.velocity_y[k] != 0.0) return true;
+  return false;
+}
+
 // Walls with a velocity move by it over one step (drift()).
 void Simulation::move_walls() {
   const double dt = dt_;
@@ -766,24 +772,249 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if (run != nullptr) run->steps = 1;
     }
   }
+  if constexpr (Drift && !E) {
+    if (team && !walls_move()) {
+      // Skewed steps: the region of the lock step below without its barrier per step, where
+      // no step needs the sums of the one before (no energies; walls at rest, so no wall
+      // moves between steps). Thread t waits only for what it reads: thread t + 1's drift
+      // before its last chunk (which reads range c1 and adds forces to it), thread t - 1's
+      // signal before range c0. So the threads may run up to about a step apart, and one's
+      // slow step need not hold up the other (the step times of two threads scatter by ~10 %
+      // on this project's machines: bench/RESULTS.md, run 25).
+      // The rebuild test of step k, on the largest speed of all disks after their drift to
+      // it, needs every thread's drift: each thread takes it from the counts and speeds the
+      // threads post (team_drifted_), the same numbers in the same order, so all decide the
+      // same, as between() would. A thread that does not know it yet runs step k anyway,
+      // first copying what the step changes (undo_: pair and wall history, the velocities
+      // before the second half kick), and puts it back if the test asks for a rebuild (the
+      // forces are zeroed after the region). It must know before its drift, and waits when
+      // its room for copies is full. So the steps, the rebuilds and every bit are those of
+      // the lock step, on any number of threads. The shares stay as planned for the region.
+      // On 2 threads at 5k disks this ran 4-6 % faster than the lock step (bench/RESULTS.md,
+      // run 31); at 20k, the same within 1 %.
+      plan_team_shares(nt);
+      handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
+      range_sums_.resize(2 * static_cast<std::size_t>(nchunk) * range_stride());  // by step parity
+      // Room for the copies: a fixed amount per thread (StepUndo), whatever the size of
+      // the scene; a thread that has filled it waits for the test.
+      const auto snt = static_cast<std::size_t>(nt);
+      undo_.ht.resize(snt * StepUndo::kPairs);
+      if constexpr (Rolling) undo_.hr.resize(snt * StepUndo::kPairs);
+      undo_.vx.resize(snt * StepUndo::kDisks);
+      undo_.vy.resize(snt * StepUndo::kDisks);
+      undo_.w.resize(snt * StepUndo::kDisks);
+      const bool wall_roll = !wc_.hist_r.empty();
+      undo_.wht.resize(snt * StepUndo::kWalls);
+      undo_.wtouch.resize(snt * StepUndo::kWalls);
+      if (wall_roll) undo_.whr.resize(snt * StepUndo::kWalls);
+      team_drifted_.reset(nt);
+      team_handed_.reset(nt);
+      team_work_.resize(static_cast<std::size_t>(nt));
+      const double disp0 = max_disp_, shift = wall_shift_, half_skin = 0.5 * skin_;
+      std::uint64_t complete = 0;  // steps done
+      bool go = true;              // false: the last step's positions need a new list
+      double disp_end = disp0;     // max_disp_ after the last drift
+      double drift_t0 = 0.0;       // thread 0's drifts [s]
+      int team_size = nt;
+      std::uint64_t undone = 0;
+#pragma omp parallel num_threads(nt) reduction(+ : undone)
+      {
+        const int t = omp_get_thread_num(), nth = omp_get_num_threads();
+        const TeamShare sh = team_share(t, nth);
+        const std::int64_t r_first = t > 0 ? sh.c0 + 1 : sh.c0;  // first range its chunk loop finishes
+        double* keep = handoff_buf_.data() + static_cast<std::size_t>(t) * 4 * keep_stride;
+        const double t_start = omp_get_wtime();
+        double idle = 0.0;  // waiting for other threads [s]
+        auto wait = [&](const TeamStamps& st, int u, std::uint64_t v) {
+          if (st.reached(u, v)) return;
+          const double w0 = omp_get_wtime();
+          st.wait(u, v);
+          idle += omp_get_wtime() - w0;
+        };
+        double disp = disp0;         // max_disp_ after the drifts tested so far
+        std::uint64_t decided = 0;   // steps whose test this thread has taken
+        bool stop = false;           // the last test taken asks for a rebuild
+        // Takes the test of step k (k == decided) if every thread has drifted to it, or
+        // waits until they have if blocking. Without waiting, the speeds posted so far
+        // (this thread's at least) are a lower bound: if they fail the test, all fail it.
+        // (Then disp is short of the lock step's max_disp_, which the rebuild resets.)
+        auto decide = [&](std::uint64_t k, bool blocking) {
+          bool all = true;
+          double v2all = 0.0;
+          for (int u = 0; u < nth; ++u) {
+            if (!team_drifted_.reached(u, k + 1)) {
+              if (!blocking) {
+                all = false;
+                continue;
+              }
+              wait(team_drifted_, u, k + 1);
+            }
+            v2all = std::max(v2all, team_drifted_.value(u, k + 1));
+          }
+          const double d = disp + std::sqrt(v2all) * dt;  // as between()
+          const bool rebuild = d + shift > half_skin;     // rebuild_due(): needs_rebuild_ is false here
+          if (!all && !rebuild) return false;
+          disp = d;
+          stop = rebuild;
+          decided = k + 1;
+          return true;
+        };
+        // Eqs. 1-2 for this thread's disks, to the positions of step k; then post count
+        // k + 1, which overwrites that of drift k - TeamStamps::kValues: every thread read
+        // it for that drift's test, before its next drift (count k - 2).
+        auto drift_to = [&](std::uint64_t k) {
+          const double w0 = omp_get_wtime();
+          const double v2 = kick_drift_block<false>(static_cast<std::int64_t>(sh.i0),
+                                                    static_cast<std::int64_t>(sh.i1));
+          if (k + 1 >= TeamStamps::kValues)
+            for (int u = 0; u < nth; ++u) wait(team_drifted_, u, k + 2 - TeamStamps::kValues);
+          team_drifted_.post(t, k + 1, v2);
+          if (t == 0) drift_t0 += omp_get_wtime() - w0;
+        };
+        // The copies, and their undoing: the history of chunks [c0, saved_c) and the disks
+        // of ranges [r_first, saved_r), copied in the step being run, each a prefix of the
+        // thread's pairs, disks and wall candidates, stored from the thread's offset on.
+        std::int64_t saved_c = sh.c0, saved_r = r_first;
+        auto pair_end = [&](std::int64_t c) {  // first pair of chunk c
+          return std::min(np, static_cast<std::size_t>(c * cb) * kBlock);
+        };
+        const std::size_t q_first = pair_end(sh.c0);
+        const std::size_t i_first = range_start(r_first), w_first = wc_.start[i_first];
+        const std::size_t uq = static_cast<std::size_t>(t) * StepUndo::kPairs;
+        const std::size_t ui = static_cast<std::size_t>(t) * StepUndo::kDisks;
+        const std::size_t uw = static_cast<std::size_t>(t) * StepUndo::kWalls;
+        // Whether the copies of chunk c, and of range c unless first, fit.
+        auto fits = [&](std::int64_t c, bool first) {
+          const std::size_t i_end = range_start(first ? r_first : c + 1);
+          return pair_end(c + 1) - q_first <= StepUndo::kPairs && i_end - i_first <= StepUndo::kDisks &&
+                 wc_.start[i_end] - w_first <= StepUndo::kWalls;
+        };
+        auto save_chunk = [&](std::int64_t c) {
+          const std::size_t q0 = pair_end(c), q1 = pair_end(c + 1), o = uq + (q0 - q_first);
+          std::copy(ht_ + q0, ht_ + q1, undo_.ht.data() + o);
+          if constexpr (Rolling) std::copy(hr_ + q0, hr_ + q1, undo_.hr.data() + o);
+          saved_c = c + 1;
+        };
+        auto save_range = [&](std::int64_t c) {
+          const std::size_t i0 = range_start(c), i1 = range_start(c + 1), o = ui + (i0 - i_first);
+          std::copy(p_.vx.data() + i0, p_.vx.data() + i1, undo_.vx.data() + o);
+          std::copy(p_.vy.data() + i0, p_.vy.data() + i1, undo_.vy.data() + o);
+          std::copy(p_.omega.data() + i0, p_.omega.data() + i1, undo_.w.data() + o);
+          const std::size_t w0 = wc_.start[i0], w1 = wc_.start[i1], ow = uw + (w0 - w_first);
+          std::copy(wc_.hist_t.data() + w0, wc_.hist_t.data() + w1, undo_.wht.data() + ow);
+          std::copy(wc_.touching.data() + w0, wc_.touching.data() + w1, undo_.wtouch.data() + ow);
+          if (wall_roll) std::copy(wc_.hist_r.data() + w0, wc_.hist_r.data() + w1, undo_.whr.data() + ow);
+          saved_r = c + 1;
+        };
+        auto undo = [&] {
+          const std::size_t nq = pair_end(saved_c) - q_first;
+          std::copy(undo_.ht.data() + uq, undo_.ht.data() + uq + nq, ht_ + q_first);
+          if constexpr (Rolling) std::copy(undo_.hr.data() + uq, undo_.hr.data() + uq + nq, hr_ + q_first);
+          const std::size_t i_end = range_start(saved_r), ni = i_end - i_first;
+          std::copy(undo_.vx.data() + ui, undo_.vx.data() + ui + ni, p_.vx.data() + i_first);
+          std::copy(undo_.vy.data() + ui, undo_.vy.data() + ui + ni, p_.vy.data() + i_first);
+          std::copy(undo_.w.data() + ui, undo_.w.data() + ui + ni, p_.omega.data() + i_first);
+          const std::size_t nw = wc_.start[i_end] - w_first;
+          std::copy(undo_.wht.data() + uw, undo_.wht.data() + uw + nw, wc_.hist_t.data() + w_first);
+          std::copy(undo_.wtouch.data() + uw, undo_.wtouch.data() + uw + nw, wc_.touching.data() + w_first);
+          if (wall_roll) std::copy(undo_.whr.data() + uw, undo_.whr.data() + uw + nw, wc_.hist_r.data() + w_first);
+        };
+        drift_to(0);
+        std::uint64_t k = 0;
+        bool quit = false;
+        for (;;) {  // step k, at the positions of drift k
+          const std::int64_t slots = static_cast<std::int64_t>(k & 1) * nchunk;  // range_sums_ half
+          saved_c = sh.c0;
+          saved_r = r_first;
+          bool known = decide(k, false);
+          quit = known && stop;
+          for (std::int64_t c = sh.c0; c < sh.c1 && !quit; ++c) {
+            const bool first = t > 0 && c == sh.c0;
+            // Range c1 (thread t + 1's), drifted, and its forces zeroed, by thread t + 1.
+            if (t + 1 < nth && c + 1 == sh.c1) wait(team_drifted_, t + 1, k + 1);
+            if (!known) known = decide(k, !fits(c, first));  // out of room: wait for it
+            if (known && stop) {
+              quit = true;
+              break;
+            }
+            if (!known) save_chunk(c);
+            if (first) {
+              chunk(c, range_start(c + 1), keep);
+              continue;
+            }
+            chunk(c, 0, nullptr);
+            if (!known) save_range(c);
+            particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), slots + c);
+          }
+          if (!quit && !known) {
+            decide(k, true);
+            quit = stop;
+          }
+          if (!quit && t + 1 < nth) team_handed_.post(t, k + 1);  // its forces on range c1 added
+          if (quit) {
+            if (saved_c > sh.c0) {
+              undo();
+              ++undone;
+            }
+            break;
+          }
+          if (t > 0) {
+            wait(team_handed_, t - 1, k + 1);
+            handoff(sh.c0, range_start(sh.c0 + 1), keep);
+            particle_range<L, Rolling, E, Integrate>(range_start(sh.c0), range_start(sh.c0 + 1),
+                                                     slots + sh.c0);
+          }
+          if (++k == steps) break;
+          drift_to(k);
+        }
+        team_work_[t].seconds = omp_get_wtime() - t_start - idle;  // for learn_team_speeds()
+        team_work_[t].chunks = (sh.c1 - sh.c0) * static_cast<std::int64_t>(k);
+        if (t == 0) {
+          complete = k;
+          go = !quit;
+          disp_end = disp;
+          team_size = nth;
+        }
+      }
+      stats_.team_steps_undone += undone > 0 ? 1 : 0;
+      if (!go) {  // the forces added in the step undone: zero, as after a drift
+        std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
+        std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
+        std::fill(p_.moment.begin(), p_.moment.end(), 0.0);
+      }
+      max_disp_ = disp_end;
+      if (run != nullptr) {
+        run->steps = complete;
+        run->drift_seconds = s_.time_phases ? drift_t0 : 0.0;
+      }
+      learn_team_speeds(team_size);
+      if (complete > 0) particle_pass_end<E>(nchunk, static_cast<std::int64_t>((complete - 1) & 1) * nchunk);
+      forces_zeroed_ = !go;
+      return go;
+    }
+  }
   if (team) {
     // One region, no barrier: thread t runs its chunks [c0, c1) (team_share()) in order and
     // finishes each range as it completes. Only the ranges at the share boundaries have
     // pairs in two threads' chunks: range c0 of thread t gets forces from chunk c0 - 1 of
     // thread t - 1 and from chunk c0. So thread t runs chunk c0 first, adds its forces on
-    // range c0 + 1 on, keeps the rest and signals; thread t - 1, after its last chunk, waits
-    // for that signal, adds the kept forces on range c0 (after those of its chunk c0 - 1,
-    // as in pair order) and finishes the range. Each disk gets its pair forces in pair
-    // order on any number of threads, so the thread count does not change a bit. Thread t
-    // thus writes only the disks it finishes, which drift() gives it too, and which stay in
-    // its core's cache from step to step. No stealing: a chunk runs after the one before it
-    // (they share a range); a thread preempted by the host holds up the step.
+    // range c0 + 1 on and keeps the rest; thread t - 1 adds the forces of its last chunk
+    // c0 - 1 on range c0 directly and signals; thread t, after its last chunk, waits for that
+    // signal, adds its kept forces on range c0 (after those of chunk c0 - 1, as in pair
+    // order) and finishes the range. Each disk gets its pair forces in pair order on any
+    // number of threads, so the thread count does not change a bit. Thread t finishes and
+    // drifts the disks of its chunks' ranges [c0, c1), which stay in its core's cache from
+    // step to step; what crosses to another core per boundary is range c0's state, which
+    // chunk c0 - 1 reads, and its forces (an earlier design kept the per-pair forces of chunk
+    // c0 for thread t - 1: three times the lines, bench/RESULTS.md, run 31). No stealing: a
+    // chunk runs after the one before it (they share a range); a thread preempted by the
+    // host holds up the step.
     // The shares follow the threads' measured speeds (plan_team_shares()), so a core the
     // host slows down gets fewer chunks; that changes no bit either.
     //
     // Drift: up to `steps` steps in the region. Each thread drifts the disks it has just
-    // finished: no other thread reads them any more in that step (thread t + 1 read range
-    // c1 of thread t in its first chunk, before the signal that thread t waited for). Then
+    // finished: no other thread reads them any more in that step (thread t - 1 read range
+    // c0 of thread t in its last chunk, before the signal that thread t waited for). Then
     // one barrier per step (step_sync_), whose last thread runs between(): the step's sums
     // (particle_pass_end()) and the test of step_impl() on the largest speed of all, which
     // ends the region when the list must be rebuilt first; and the shares for the next
@@ -846,18 +1077,18 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         for (std::int64_t c = sh.c0; c < sh.c1; ++c) {
           if (t > 0 && c == sh.c0) {
             chunk(c, range_start(c + 1), keep_of(t));
-            handoff_signals_.post(t);
           } else {
             chunk(c, 0, nullptr);
             finish(c);
           }
         }
-        if (t + 1 < nth) {
+        if (t + 1 < nth) handoff_signals_.post(t);  // its forces on range c1 are added
+        if (t > 0) {
           const double w0 = omp_get_wtime();
-          handoff_signals_.wait(t + 1);
+          handoff_signals_.wait(t - 1);
           idle += omp_get_wtime() - w0;
-          handoff(sh.c1, range_start(sh.c1 + 1), keep_of(t + 1));
-          finish(sh.c1);
+          handoff(sh.c0, range_start(sh.c0 + 1), keep_of(t));
+          finish(sh.c0);
         }
         ++k;
         if (!Drift || k == steps) break;
@@ -912,17 +1143,16 @@ bool Simulation::team_chunks(int nt) const {
 }
 
 // Thread t runs the chunks [c0, c1), as plan_team_shares() set them for this list (an equal
-// number each otherwise). Range c is finished by the thread that runs chunk c, except range
-// c0 of a thread after the first: the thread before finishes it (pair_pass()). So thread t's
-// particles are the ranges from c0 + 1 (0 for the first thread) up to c1.
+// number each otherwise). Range c is finished by the thread that runs chunk c (pair_pass()).
+// So thread t's particles are the ranges [c0, c1).
 Simulation::TeamShare Simulation::team_share(int t, int nt) const {
   const std::int64_t nc = chunk_count();
   const bool planned = team_first_.size() == static_cast<std::size_t>(nt) + 1 && team_first_nc_ == nc;
   TeamShare s;
   s.c0 = planned ? team_first_[t] : nc * t / nt;
   s.c1 = planned ? team_first_[t + 1] : nc * (t + 1) / nt;
-  s.i0 = t == 0 ? 0 : range_start(s.c0 + 1);
-  s.i1 = t + 1 == nt ? p_.size() : range_start(s.c1 + 1);
+  s.i0 = range_start(s.c0);
+  s.i1 = range_start(s.c1);
   return s;
 }
 
@@ -1230,12 +1460,12 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
 
 // Sums the nr ranges of the particle pass in order: wall forces and dissipated energies.
 template <bool E>
-void Simulation::particle_pass_end(std::int64_t nr) {
+void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0) {
   const int npoly = w_.polyline_count();
   const std::size_t stride = range_stride();
   auto total = [&](std::size_t k) {
     double t = 0.0;
-    for (std::int64_t r = 0; r < nr; ++r) t += range_sums_[static_cast<std::size_t>(r) * stride + k];
+    for (std::int64_t r = r0; r < r0 + nr; ++r) t += range_sums_[static_cast<std::size_t>(r) * stride + k];
     return t;
   };
   for (int k = 0; k < npoly; ++k) {

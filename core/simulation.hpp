@@ -79,6 +79,9 @@ struct SearchStats {
   double seconds_rebuild = 0.0;
   double seconds_drift = 0.0;
   double seconds_forces = 0.0;
+  /// Team steps run before the rebuild test of their positions was known, and undone
+  /// because it asked for a rebuild (pair_pass<.., Drift>, skewed). Timing, not state.
+  std::uint64_t team_steps_undone = 0;
 };
 
 class Simulation {
@@ -199,8 +202,9 @@ class Simulation {
   void particle_pass_begin();
   template <ContactLaw L, bool Rolling, bool E, bool Integrate>
   void particle_range(std::size_t i0, std::size_t i1, std::int64_t r);
+  /// Sums ranges [r0, r0 + nr) of range_sums_ into the wall forces (and energies with E).
   template <bool E>
-  void particle_pass_end(std::int64_t nr);
+  void particle_pass_end(std::int64_t nr, std::int64_t r0 = 0);
   /// Per range of the particle pass: 6 energies [J], then wall reactions x, y per polyline [N].
   static constexpr std::size_t kRangeEnergies = 6;
   [[nodiscard]] std::size_t range_stride() const {
@@ -246,6 +250,8 @@ class Simulation {
   template <bool Sleep>
   [[gnu::noinline]] double kick_drift_block(std::int64_t i0, std::int64_t i1);
   void move_walls();
+  /// Whether some wall has a velocity.
+  [[nodiscard]] bool walls_move() const;
   void bond_pass();
   void ensure_pair_outputs();
   void pore_pass();
@@ -320,12 +326,27 @@ class Simulation {
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
   // drift()'s blocks of disks, shared out with stealing (team_queue.hpp).
   TeamQueue team_drift_;
-  // The team pair pass (pair_pass()): the outputs of each thread's first chunk, kept for
-  // the thread before (4 arrays of a chunk each per thread, without sleeping), and the
-  // signal that they are ready.
+  // The team pair pass (pair_pass()): the outputs of each thread's first chunk, kept until
+  // the thread before has added its forces on the same disks (4 arrays of a chunk each per
+  // thread, without sleeping), and the signal that it has.
   std::vector<double> handoff_buf_;
   TeamSignals handoff_signals_;
   TeamBarrier step_sync_;  ///< between the steps of one region (pair_pass<.., Drift>)
+  // Skewed team steps (pair_pass<.., Drift>): per thread, the disks drifted (a count of
+  // drifts, with the largest squared speed of each [m^2/s^2]) and the last chunk's forces
+  // added (a count of steps); and the state a step changes, copied while it may be undone.
+  TeamStamps team_drifted_, team_handed_;
+  struct StepUndo {
+    std::vector<double> ht, hr;        ///< P: pair history
+    std::vector<double> vx, vy, w;     ///< N: velocities before the second half kick
+    std::vector<double> wht, whr;      ///< W: wall-contact history
+    std::vector<std::uint8_t> wtouch;  ///< W: wall contact flags
+    // Room per thread: 4 chunks of one 256-pair block (the chunking of the benchmark's
+    // scenes), a sixth of each thread's chunks at 5k disks; ~37 kB with rolling resistance.
+    // Twice that ran 0.8 % faster at 5k (12 paired runs, within the noise; run 31).
+    static constexpr std::size_t kPairs = 1024, kDisks = 512, kWalls = 512;
+  };
+  StepUndo undo_;
   // Per thread: its work in the last team pair pass and its smoothed time per chunk [s]
   // (team_share(), learn_team_speeds(); timing only, no result depends on them), and the
   // largest speed after its drift (pair_pass<.., Drift>).

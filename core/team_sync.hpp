@@ -3,6 +3,8 @@
 // 2-core machines a region's entry and exit cost ~3.4 us, a barrier in it ~1.6 us more, a
 // post and wait ~0.4 us (bench/team_sync_cost.cpp, bench/RESULTS.md).
 // - TeamSignals: one thread waits for another, where a barrier would hold up all of them.
+// - TeamStamps: per thread, how far it has got (a count of steps, say), for teams whose
+//   threads may be a step or more apart.
 // - TeamBarrier: a barrier whose last thread to arrive runs a serial part before the others
 //   go on: one wait, where an OpenMP barrier, a 'single' and its barrier take two.
 #include <atomic>
@@ -76,6 +78,52 @@ class TeamSignals {
   std::unique_ptr<Flag[]> flags_;
   int capacity_ = 0;
   std::uint64_t use_ = 0;
+};
+
+/// One count per thread that only grows, posted by its thread and read by the others, with
+/// the values of its last kValues posts: post(s, v, x) by thread s, then a thread that saw
+/// reached(s, v) (or returned from wait(s, v)) sees everything thread s wrote before, and
+/// value(s, v) gives x until thread s posts v + kValues. Keeping the readers within that
+/// distance is the caller's part.
+class TeamStamps {
+ public:
+  static constexpr int kValues = 4;
+  TeamStamps() = default;
+  // Scratch, set before each use: a copy starts empty.
+  TeamStamps(const TeamStamps&) {}
+  TeamStamps& operator=(const TeamStamps&) { return *this; }
+  TeamStamps(TeamStamps&&) noexcept = default;
+  TeamStamps& operator=(TeamStamps&&) noexcept = default;
+  ~TeamStamps() = default;
+
+  /// Starts a use by a team of n, every count at 0. Not thread-safe: call before the
+  /// parallel region.
+  void reset(int n) {
+    if (n > capacity_) {
+      slots_ = std::make_unique<Slot[]>(static_cast<std::size_t>(n));
+      capacity_ = n;
+    }
+    for (int s = 0; s < n; ++s) slots_[s].count.store(0, std::memory_order_relaxed);
+  }
+  void post(int s, std::uint64_t v, double x = 0.0) {
+    slots_[s].value[v % kValues] = x;
+    slots_[s].count.store(v, std::memory_order_release);
+  }
+  [[nodiscard]] bool reached(int s, std::uint64_t v) const {
+    return slots_[s].count.load(std::memory_order_acquire) >= v;
+  }
+  void wait(int s, std::uint64_t v) const {
+    spin_until([&] { return reached(s, v); });
+  }
+  [[nodiscard]] double value(int s, std::uint64_t v) const { return slots_[s].value[v % kValues]; }
+
+ private:
+  struct alignas(64) Slot {
+    std::atomic<std::uint64_t> count{0};
+    double value[kValues] = {};
+  };
+  std::unique_ptr<Slot[]> slots_;
+  int capacity_ = 0;
 };
 
 /// A barrier for a team whose last thread to arrive runs serial() first: the others go on

@@ -200,3 +200,72 @@ TEST(Determinism, AttractionAndPoreWaterDoNotDependOnThreadCount) {
   EXPECT_NE(a[a.size() - 2], 0.0);
   EXPECT_EQ(a, b) << "result depends on the thread count";
 }
+
+// Without energy bookkeeping and with walls at rest, the team's steps run skewed: no
+// barrier per step, the rebuild test taken by each thread from the others' posted speeds,
+// and a step run before its test was known undone when the test asks for a rebuild
+// (Simulation::pair_pass<.., Drift>). The dense block of run_dense(), with rolling
+// resistance (pair and wall rolling history to undo) and disks against the floor (wall
+// history), over many rebuilds: positions and velocities bit for bit those of one thread.
+TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
+  struct Out {
+    std::vector<double> s;  // x, y, vx, vy, omega by id
+    std::uint64_t rebuilds = 0, undone = 0;
+  };
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+    mat.rr_fric = 0.05;
+    mat.kroll = 1e7;
+    const int nx = 60, ny = 40;
+    Particles p;
+    for (int k = 0; k < nx * ny; ++k) {
+      const int i = k % nx, j = k / nx;
+      p.add(0.5 + 0.99 * i + 0.495 * (j % 2), 0.5 + 0.99 * 0.866 * j, 0.5, 1570.0);
+    }
+    Walls w;
+    w.add_polyline({0.0, 0.0, 300.0}, {60.0, 0.0, 0.0});
+    Settings s;
+    s.dt = 2e-4;
+    s.law = ContactLaw::Hooke;
+    s.parallel_min = 0;
+    s.max_initial_overlap = 0.05;
+    s.track_energy = false;
+    Simulation sim(p, w, table_of(mat), s);
+    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+    sim.run(1500);
+    Out o;
+    const Particles& q = sim.particles();
+    o.s.resize(5 * q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      double* d = o.s.data() + 5 * q.id[i];
+      d[0] = q.x[i];
+      d[1] = q.y[i];
+      d[2] = q.vx[i];
+      d[3] = q.vy[i];
+      d[4] = q.omega[i];
+    }
+    o.rebuilds = sim.stats().rebuilds;
+    o.undone = sim.stats().team_steps_undone;
+    omp_set_num_threads(omp_get_num_procs());
+    return o;
+  };
+  const Out a = run(1), c = run(3);
+  EXPECT_GE(a.rebuilds, 10u);  // undoing happens at rebuilds: enough of them
+  EXPECT_EQ(a.undone, 0u);     // one thread never runs ahead
+  EXPECT_EQ(a.rebuilds, c.rebuilds);
+  EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
+  // Whether a step is undone depends on the timing: thread 0 runs ahead when thread 1 is
+  // slower. That happened at 15 and 17 of the 26 rebuilds in two runs; up to 3 runs
+  // must show it at least once, so that the undoing is tested.
+  Out b;
+  for (int attempt = 0; attempt < 3 && b.undone == 0; ++attempt) {
+    b = run(2);
+    EXPECT_EQ(a.rebuilds, b.rebuilds);
+    EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
+  }
+  EXPECT_GT(b.undone, 0u) << "no step was undone: the test did not test the undoing";
+  std::printf("[ measured ] %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3\n",
+              static_cast<unsigned long long>(a.rebuilds), static_cast<unsigned long long>(b.undone),
+              static_cast<unsigned long long>(c.undone));
+}

@@ -1,4 +1,4 @@
-// TeamSignals (core/team_sync.hpp): one thread of a team waits for another.
+// TeamSignals and TeamStamps (core/team_sync.hpp): one thread of a team waits for another.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -7,6 +7,7 @@
 #include "core/team_sync.hpp"
 
 using runout::core::TeamSignals;
+using runout::core::TeamStamps;
 
 // A chain of waits: thread t waits for thread t + 1's signal and then reads what it wrote
 // before posting (the pattern of Simulation::pair_pass()). 2000 uses, 1 to 4 threads.
@@ -62,4 +63,39 @@ TEST(TeamSync, BarrierSerialPartSeesAllAndIsSeenByAll) {
     EXPECT_EQ(missed_in_serial, 0) << nt << " threads";
     EXPECT_EQ(unseen, 0) << nt << " threads";
   }
+}
+
+// TeamStamps: thread 0 writes a buffer and posts count v with a value, 5000 times; thread 1
+// waits for each count and must see the buffer written for it and the value posted with it.
+// Thread 0 runs up to kValues - 1 counts ahead of what thread 1 has acknowledged (the
+// caller's part, as in Simulation::pair_pass()), writing one buffer per count modulo
+// kValues, so that neither a buffer nor a value is overwritten before it is read.
+TEST(TeamSync, StampsShowWhatThePosterWroteAndItsValue) {
+  TeamStamps st, ack;
+  st.reset(2);
+  ack.reset(2);
+  std::vector<std::vector<std::uint64_t>> buf(TeamStamps::kValues, std::vector<std::uint64_t>(64));
+  int unseen = 0, wrong = 0, team = 0;
+  constexpr std::uint64_t kCounts = 5000;
+#pragma omp parallel num_threads(2) reduction(+ : unseen, wrong) reduction(max : team)
+  {
+    team = omp_get_num_threads();
+    if (team == 2 && omp_get_thread_num() == 0) {
+      for (std::uint64_t v = 1; v <= kCounts; ++v) {
+        if (v >= TeamStamps::kValues) ack.wait(1, v + 1 - TeamStamps::kValues);
+        for (std::uint64_t& b : buf[v % TeamStamps::kValues]) b = v;
+        st.post(0, v, 0.5 * static_cast<double>(v));
+      }
+    } else if (team == 2) {
+      for (std::uint64_t v = 1; v <= kCounts; ++v) {
+        st.wait(0, v);
+        wrong += st.value(0, v) != 0.5 * static_cast<double>(v);
+        for (std::uint64_t b : buf[v % TeamStamps::kValues]) unseen += b != v;
+        ack.post(1, v);
+      }
+    }
+  }
+  ASSERT_EQ(team, 2) << "needs a team of 2";
+  EXPECT_EQ(unseen, 0);
+  EXPECT_EQ(wrong, 0);
 }
