@@ -250,11 +250,15 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
     omp_set_num_threads(omp_get_num_procs());
     return o;
   };
-  const Out a = run(1), c = run(3);
+  // 3 and 4 threads on this project's 2-core machines: preempted threads fall behind, and
+  // the others wait for them, or run ahead, at every share boundary.
+  const Out a = run(1), c = run(3), d = run(4);
   EXPECT_GE(a.rebuilds, 10u);  // undoing happens at rebuilds: enough of them
   EXPECT_EQ(a.undone, 0u);     // one thread never runs ahead
   EXPECT_EQ(a.rebuilds, c.rebuilds);
   EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
+  EXPECT_EQ(a.rebuilds, d.rebuilds);
+  EXPECT_EQ(a.s, d.s) << "4 threads differ from 1";
   // Whether a step is undone depends on the timing: thread 0 runs ahead when thread 1 is
   // slower. That happened at 15 and 17 of the 26 rebuilds in two runs; up to 3 runs
   // must show it at least once, so that the undoing is tested.
@@ -265,7 +269,7 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
     EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
   }
   EXPECT_GT(b.undone, 0u) << "no step was undone: the test did not test the undoing";
-  std::printf("[ measured ] %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3\n",
+  std::printf("[ measured ] %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3, %llu on 4\n",
               static_cast<unsigned long long>(a.rebuilds), static_cast<unsigned long long>(b.undone),
-              static_cast<unsigned long long>(c.undone));
+              static_cast<unsigned long long>(c.undone), static_cast<unsigned long long>(d.undone));
 }
