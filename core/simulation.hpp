@@ -80,7 +80,8 @@ struct SearchStats {
   double seconds_drift = 0.0;
   double seconds_forces = 0.0;
   /// Team steps run before the rebuild test of their positions was known, and undone
-  /// because it asked for a rebuild (pair_pass<.., Drift>, skewed). Timing, not state.
+  /// because it asked for a rebuild (pair_pass<.., Drift>, skewed). Depends on the timing;
+  /// not part of the state.
   std::uint64_t team_steps_undone = 0;
 };
 
@@ -337,10 +338,10 @@ class Simulation {
   // added (a count of steps); and the state a step changes, copied while it may be undone.
   TeamStamps team_drifted_, team_handed_;
   struct StepUndo {
-    std::vector<double> ht, hr;        ///< P: pair history
-    std::vector<double> vx, vy, w;     ///< N: velocities before the second half kick
-    std::vector<double> wht, whr;      ///< W: wall-contact history
-    std::vector<std::uint8_t> wtouch;  ///< W: wall contact flags
+    std::vector<double> ht, hr;        ///< kPairs a thread: pair history
+    std::vector<double> vx, vy, w;     ///< kDisks a thread: velocities before the second half kick
+    std::vector<double> wht, whr;      ///< kWalls a thread: wall-contact history
+    std::vector<std::uint8_t> wtouch;  ///< kWalls a thread: wall contact flags
     // Room per thread: 4 chunks of one 256-pair block (the chunking of the benchmark's
     // scenes), a sixth of each thread's chunks at 5k disks; ~37 kB with rolling resistance.
     // Twice that ran 0.8 % faster at 5k (12 paired runs, within the noise; run 31).
