@@ -816,8 +816,8 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       double disp_end = disp0;     // max_disp_ after the last drift
       double drift_t0 = 0.0;       // thread 0's drifts [s]
       int team_size = nt;
-      std::uint64_t undone = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : undone)
+      bool undone = false;  // some thread undid a step
+#pragma omp parallel num_threads(nt) reduction(|| : undone)
       {
         const int t = omp_get_thread_num(), nth = omp_get_num_threads();
         const TeamShare sh = team_share(t, nth);
@@ -954,7 +954,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
           if (quit) {
             if (saved_c > sh.c0) {
               undo();
-              ++undone;
+              undone = true;
             }
             break;
           }
@@ -976,7 +976,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
           team_size = nth;
         }
       }
-      stats_.team_steps_undone += undone > 0 ? 1 : 0;
+      stats_.team_steps_undone += undone ? 1 : 0;
       if (!go) {  // the forces added in the step undone: zero, as after a drift
         std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
         std::fill(p_.fy.begin(), p_.fy.end(), 0.0);

@@ -87,9 +87,8 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
 // thread). Either way the thread count changes nothing, bit for bit.
 // One step at a time (one_by_one), or all in one run(): run() keeps the team's region
 // open from one list rebuild to the next (Simulation::pair_pass<.., Drift>).
-static Final run_dense(int threads, bool scrambled, bool one_by_one = false) {
-  omp_set_num_threads(threads);
-  const Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+// The block's 60 x 40 disks of radius 0.5 m, stored in row order or scrambled.
+static Particles dense_block(bool scrambled) {
   const int nx = 60, ny = 40;
   std::vector<int> order(nx * ny);
   for (int k = 0; k < nx * ny; ++k) order[k] = scrambled ? (k * 1031) % (nx * ny) : k;  // 1031 prime
@@ -98,8 +97,21 @@ static Final run_dense(int threads, bool scrambled, bool one_by_one = false) {
     const int i = k % nx, j = k / nx;
     p.add(0.5 + 0.99 * i + 0.495 * (j % 2), 0.5 + 0.99 * 0.866 * j, 0.5, 1570.0);
   }
+  return p;
+}
+
+// Its floor.
+static Walls dense_floor() {
   Walls w;
   w.add_polyline({0.0, 0.0, 300.0}, {60.0, 0.0, 0.0});
+  return w;
+}
+
+static Final run_dense(int threads, bool scrambled, bool one_by_one = false) {
+  omp_set_num_threads(threads);
+  const Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+  const Particles p = dense_block(scrambled);
+  const Walls w = dense_floor();
   Settings s;
   s.dt = 2e-4;
   s.law = ContactLaw::Hooke;
@@ -217,14 +229,8 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
     Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
     mat.rr_fric = 0.05;
     mat.kroll = 1e7;
-    const int nx = 60, ny = 40;
-    Particles p;
-    for (int k = 0; k < nx * ny; ++k) {
-      const int i = k % nx, j = k / nx;
-      p.add(0.5 + 0.99 * i + 0.495 * (j % 2), 0.5 + 0.99 * 0.866 * j, 0.5, 1570.0);
-    }
-    Walls w;
-    w.add_polyline({0.0, 0.0, 300.0}, {60.0, 0.0, 0.0});
+    const Particles p = dense_block(false);
+    const Walls w = dense_floor();
     Settings s;
     s.dt = 2e-4;
     s.law = ContactLaw::Hooke;
