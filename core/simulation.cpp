@@ -862,13 +862,17 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         // Eqs. 1-2 for this thread's disks, to the positions of step k; then post count
         // k + 1, which overwrites that of drift k - TeamStamps::kValues: every thread read
         // it for that drift's test, before its next drift (count k - 2).
-        auto drift_to = [&](std::uint64_t k) {
-          const double w0 = omp_get_wtime();
-          const double v2 = kick_drift_block<false>(static_cast<std::int64_t>(sh.i0),
-                                                    static_cast<std::int64_t>(sh.i1));
+        auto drift_part = [&](std::size_t i0, std::size_t i1) {
+          return kick_drift_block<false>(static_cast<std::int64_t>(i0), static_cast<std::int64_t>(i1));
+        };
+        auto post_drift = [&](std::uint64_t k, double v2) {
           if (k + 1 >= TeamStamps::kValues)
             for (int u = 0; u < nth; ++u) wait(team_drifted_, u, k + 2 - TeamStamps::kValues);
           team_drifted_.post(t, k + 1, v2);
+        };
+        auto drift_to = [&](std::uint64_t k) {
+          const double w0 = omp_get_wtime();
+          post_drift(k, drift_part(sh.i0, sh.i1));
           if (t == 0) drift_t0 += omp_get_wtime() - w0;
         };
         // The copies, and their undoing: the history of chunks [c0, saved_c) and the disks
@@ -959,10 +963,19 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             break;
           }
           if (t > 0) {
+            // Ranges c0 + 1 on are finished, and no other thread reads them: drifted while
+            // thread t - 1 runs its last chunk, so that after its signal only range c0 is
+            // left before this thread posts its drift, which the others' tests wait for.
+            // (At 5k disks on 2 threads, thread 0 waited for that post in ~1 step of 5.)
+            const bool more = k + 1 < steps;
+            const double v2 = more ? drift_part(range_start(sh.c0 + 1), sh.i1) : 0.0;
             wait(team_handed_, t - 1, k + 1);
             handoff(sh.c0, range_start(sh.c0 + 1), keep);
             particle_range<L, Rolling, E, Integrate>(range_start(sh.c0), range_start(sh.c0 + 1),
                                                      slots + sh.c0);
+            if (++k == steps) break;
+            post_drift(k, std::max(v2, drift_part(sh.i0, range_start(sh.c0 + 1))));
+            continue;
           }
           if (++k == steps) break;
           drift_to(k);
