@@ -189,7 +189,9 @@ void Simulation::rebuild() {
   const bool reorder = s_.reorder_every > 0 &&
                        (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
   if (reorder) {
-    p_.reorder(sorted, spare_f64_, spare_u32_);  // the spares are idle until step 3
+    // The spares are idle until step 3. After a drift without sleeping (forces_zeroed_),
+    // the forces are zero.
+    p_.reorder(sorted, spare_f64_, spare_u32_, forces_zeroed_);
     old_index.swap(sorted);
     std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept (peak memory)
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)

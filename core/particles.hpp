@@ -32,10 +32,11 @@ struct Particles {
 
   /// Applies a permutation: new index k holds what was at old index order[k].
   void reorder(const std::vector<std::uint32_t>& order);
-  /// The same through caller-kept scratch arrays (of any length; they keep their capacity,
-  /// and so do the particle arrays): no allocation.
+  /// The same through caller-kept scratch arrays (of any length; they grow to 2n and n and
+  /// keep their capacity, and so do the particle arrays): no allocation once sized.
+  /// forces_zero: fx, fy and moment are zero everywhere, and are left as they are.
   void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-               std::vector<std::uint32_t>& scratch32);
+               std::vector<std::uint32_t>& scratch32, bool forces_zero);
 
   void reserve(std::size_t n);
 };

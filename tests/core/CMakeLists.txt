@@ -13,6 +13,7 @@ add_executable(runout_core_tests
   test_sleep.cpp
   test_team_queue.cpp
   test_team_sync.cpp
+  test_particles.cpp
 )
 target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
 gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
