@@ -968,7 +968,8 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             // Ranges c0 + 1 on are finished, and no other thread reads them: drifted while
             // thread t - 1 runs its last chunk, so that after its signal only range c0 is
             // left before this thread posts its drift, which the others' tests wait for.
-            // (At 5k disks on 2 threads, thread 0 waited for that post in ~1 step of 5.)
+            // (Drifting all after the signal, at 5k disks on 2 threads thread 0 waited for
+            // that post in 770-910 of 5000 steps: docs/kernel.md, Threads, "Early drift".)
             const bool more = k + 1 < steps;
             const double v2 = more ? drift_part(range_start(sh.c0 + 1), sh.i1) : 0.0;
             wait(team_handed_, t - 1, k + 1);
