@@ -964,24 +964,22 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             }
             break;
           }
+          double v2_rest = 0.0;  // t > 0: the largest speed of the ranges past c0
           if (t > 0) {
             // Ranges c0 + 1 on are finished, and no other thread reads them: drifted while
             // thread t - 1 runs its last chunk, so that after its signal only range c0 is
             // left before this thread posts its drift, which the others' tests wait for.
             // (Drifting all after the signal, at 5k disks on 2 threads thread 0 waited for
             // that post in 770-910 of 5000 steps: docs/kernel.md, Threads, "Early drift".)
-            const bool more = k + 1 < steps;
-            const double v2 = more ? drift_part(range_start(sh.c0 + 1), sh.i1) : 0.0;
+            if (k + 1 < steps) v2_rest = drift_part(range_start(sh.c0 + 1), sh.i1);
             wait(team_handed_, t - 1, k + 1);
             handoff(sh.c0, range_start(sh.c0 + 1), keep);
             particle_range<L, Rolling, E, Integrate>(range_start(sh.c0), range_start(sh.c0 + 1),
                                                      slots + sh.c0);
-            if (++k == steps) break;
-            post_drift(k, std::max(v2, drift_part(sh.i0, range_start(sh.c0 + 1))));
-            continue;
           }
           if (++k == steps) break;
-          drift_to(k);
+          if (t > 0) post_drift(k, std::max(v2_rest, drift_part(sh.i0, range_start(sh.c0 + 1))));
+          else drift_to(k);
         }
         team_work_[t].seconds = omp_get_wtime() - t_start - idle;  // for learn_team_speeds()
         team_work_[t].chunks = (sh.c1 - sh.c0) * static_cast<std::int64_t>(k);

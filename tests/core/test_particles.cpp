@@ -74,6 +74,8 @@ void expect_permuted(const Particles& before, const Particles& after, const std:
       ASSERT_EQ(after.moment[k], before.moment[i]) << k;
     } else {  // left as they were
       ASSERT_EQ(after.fx[k], before.fx[k]) << k;
+      ASSERT_EQ(after.fy[k], before.fy[k]) << k;
+      ASSERT_EQ(after.moment[k], before.moment[k]) << k;
     }
     if (!before.fx_ext.empty()) {
       ASSERT_EQ(after.fx_ext[k], before.fx_ext[i]) << k;
