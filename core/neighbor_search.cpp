@@ -189,9 +189,9 @@ void Simulation::rebuild() {
   const bool reorder = s_.reorder_every > 0 &&
                        (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
   if (reorder) {
-    // The spares are idle until step 3. After a drift without sleeping (forces_zeroed_),
-    // the forces are zero.
-    p_.reorder(sorted, spare_f64_, spare_u32_, forces_zeroed_);
+    // Scratch: the spare, and the previous owners (pairs_.i), idle until step 3, which
+    // reuses them. After a drift without sleeping (forces_zeroed_), the forces are zero.
+    p_.reorder(sorted, spare_f64_, pairs_.i, forces_zeroed_);
     old_index.swap(sorted);
     std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept (peak memory)
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
@@ -222,10 +222,11 @@ void Simulation::rebuild() {
 
   // 3. The previous list (pairs_) carries the history over. The old and the new list
   //    coexist during a build, which sets the kernel's peak memory: so the new list's
-  //    per-pair arrays are made one at a time, each from a spare array of the previous build
-  //    (spare_u32_, spare_f64_) or an old array already read (no allocation, no page faults
-  //    once sizes settle). The previous owners (i) are not needed (rows give them): their
-  //    array takes the new partners.
+  //    per-pair arrays are made one at a time, each from the spare 8-byte array of the
+  //    previous build (spare_f64_) or an old array already read (no allocation, no page
+  //    faults once sizes settle). The previous owners (i) are not needed (rows give them):
+  //    their array takes the new partners. Each history array looks its pairs up in the
+  //    previous list itself, so no array of those indices is kept (4 bytes a pair).
   const bool had_lists = pairs_.row_start.size() == n + 1;
   PairList old;
   std::swap(old, pairs_);
@@ -238,25 +239,9 @@ void Simulation::rebuild() {
   next.out_fy.swap(old.out_fy);
   next.out_mi.swap(old.out_mi);
   next.out_mj.swap(old.out_mj);
-  // Index in the previous list of the pair (a, b) in current indices, or kNoPair: rows of
-  // the previous list hold partners in ascending order, keyed by previous indices.
-  constexpr std::uint32_t kNoPair = std::numeric_limits<std::uint32_t>::max();
-  auto old_pair = [&](std::uint32_t a, std::uint32_t b) -> std::uint32_t {
-    const std::uint32_t oa = old_index[a], ob = old_index[b];
-    const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
-    for (std::uint32_t q = old.row_start[lo]; q < old.row_start[lo + 1]; ++q) {
-      if (old.j[q] < hi) continue;
-      return old.j[q] == hi ? q : kNoPair;
-    }
-    return kNoPair;
-  };
-
   // 4. New half list: each thread scans a contiguous range of rows once into a buffer
-  //    (thread 0 into the list itself), then the rows are copied into place, with the
-  //    index of each pair in the previous list (from). Rows are sorted by j, so the list
-  //    does not depend on the thread count.
-  std::vector<std::uint32_t> from;
-  from.swap(spare_u32_);
+  //    (thread 0 into the list itself), then the rows are copied into place. Rows are
+  //    sorted by j, so the list does not depend on the thread count.
   const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
   // build is then still beyond the range until the next build (half-skin criterion).
@@ -342,7 +327,9 @@ void Simulation::rebuild() {
     buf.clear();
     if (had_lists) {
       const std::size_t want = t == 0 ? old.size() : old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
-      if (buf.capacity() < want + want / 100) {
+      // Too little room, or (another thread's buffer, kept) far too much: a first build
+      // grows it by doubling, and the pair count falls as a packing loosens.
+      if (buf.capacity() < want + want / 100 || (t > 0 && buf.capacity() > want + want / 10)) {
         std::vector<std::uint32_t>().swap(buf);
         buf.reserve(want + want / 50);
       }
@@ -368,16 +355,8 @@ void Simulation::rebuild() {
       next.j.resize(np);
       // A first build grew thread 0's rows by doubling: give the excess back.
       if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
-      resize_reusing(from, np);
     }
-    std::uint32_t q = next.row_start[i0];
-    std::size_t k = 0;
-    for (std::size_t i = i0; i < i1; ++i)
-      for (const std::uint32_t end = next.row_start[i + 1]; q < end; ++q, ++k) {
-        const std::uint32_t j = buf[k];
-        if (t > 0) next.j[q] = j;
-        from[q] = had_lists ? old_pair(static_cast<std::uint32_t>(i), j) : kNoPair;
-      }
+    if (t > 0) std::copy(buf.begin(), buf.end(), next.j.begin() + next.row_start[i0]);
     // Kept for the next build (its share of the pairs, 4 bytes each, on the peak): freed,
     // it came back with fresh pages that the thread faulted in and zeroed at each build,
     // and its scan took twice thread 0's (80k disks, 2.0-2.6 ms against 0.9-1.3 ms).
@@ -386,24 +365,46 @@ void Simulation::rebuild() {
   {
     const std::int64_t npi = static_cast<std::int64_t>(np);
     const bool par = npi >= s_.parallel_min;
-    spare_rows_.swap(old.row_start);
     // One history array at a time: into the spare, which the old one then becomes.
+    const std::int64_t nn = static_cast<std::int64_t>(n);
     auto carry = [&](std::vector<double>& dst, std::vector<double>& src) {
       dst.swap(spare_f64_);
       resize_reusing(dst, np);
       const double* __restrict s = src.data();
-      const std::uint32_t* __restrict f = from.data();
+      const std::uint32_t* __restrict jn = next.j.data();
+      const std::uint32_t* __restrict rs = next.row_start.data();
       double* __restrict d = dst.data();
+      if (!had_lists) {
+        std::fill(dst.begin(), dst.end(), 0.0);
+      } else {
+        // The pair (i, j) in current indices is (lo, hi) in the previous list's, in row lo,
+        // whose partners are in ascending order; the history is zero if it is not there.
+        const std::uint32_t* __restrict oi = old_index.data();
+        const std::uint32_t* __restrict ors = old.row_start.data();
+        const std::uint32_t* __restrict oj = old.j.data();
 #pragma omp parallel for schedule(static) if (par)
-      for (std::int64_t q = 0; q < npi; ++q) d[q] = f[q] == kNoPair ? 0.0 : s[f[q]];
+        for (std::int64_t i = 0; i < nn; ++i) {
+          const std::uint32_t oa = oi[i];
+          for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) {
+            const std::uint32_t ob = oi[jn[q]];
+            const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
+            double v = 0.0;
+            for (std::uint32_t u = ors[lo]; u < ors[lo + 1]; ++u) {
+              if (oj[u] < hi) continue;
+              if (oj[u] == hi) v = s[u];
+              break;
+            }
+            d[q] = v;
+          }
+        }
+      }
       spare_f64_.swap(src);
     };
     carry(next.hist_t, old.hist_t);
     if (rolling_) carry(next.hist_r, old.hist_r);
-    spare_u32_.swap(from);
+    spare_rows_.swap(old.row_start);  // read by carry() until here
     next.i.swap(old.j);  // read: it takes the new owners
     resize_reusing(next.i, np);
-    const std::int64_t nn = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
     for (std::int64_t i = 0; i < nn; ++i)
       for (std::uint32_t q = next.row_start[i]; q < next.row_start[i + 1]; ++q)

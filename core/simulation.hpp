@@ -291,7 +291,6 @@ class Simulation {
   std::vector<std::uint32_t> cell_of_, cell_start_, sorted_, old_index_;
   std::vector<std::vector<std::uint32_t>> scan_;  ///< partners found per thread but 0 (kept)
   std::vector<std::uint32_t> spare_rows_;  ///< N+1: the previous build's row starts
-  std::vector<std::uint32_t> spare_u32_;   ///< a 4-byte per-pair array of the previous build
   std::vector<double> spare_f64_;          ///< an 8-byte per-pair array of the previous build
   WallList wc_;
   /// Scratch of the wall-list build, kept for their capacity: the list before last, and
