@@ -14,9 +14,11 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 
 #include "app/lammps_data.hpp"
 #include "core/simulation.hpp"
@@ -43,6 +45,23 @@ std::size_t current_rss_bytes() {
   return pages_resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
 }
 
+// Anonymous resident memory now [bytes] (heap and stacks; RssAnon of /proc/self/status):
+// the resident set without the pages of mapped files (code of the executable and the
+// libraries), which vary by ~1 MB from run to run with what the page cache holds.
+std::size_t anon_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  std::size_t kib = 0;
+  while (status >> key) {
+    if (key == "RssAnon:") {
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0;
+}
+
 std::size_t peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -55,6 +74,7 @@ double max_x(const core::Particles& p) {
 
 int run_bench(const BenchOptions& o) {
   const std::size_t rss_start = current_rss_bytes();
+  const std::size_t anon_start = anon_rss_bytes();
   omp_set_num_threads(o.threads);
   core::Particles p;
   {
@@ -107,6 +127,9 @@ int run_bench(const BenchOptions& o) {
   sim.run(o.steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t n = sim.particles().size();
+  // The kernel's arrays keep their capacity from build to build (no array is freed during
+  // the run), so the anonymous memory at the end, with the simulation alive, is its peak.
+  const std::size_t anon_end = anon_rss_bytes();
   nlohmann::json out = {
       {"particles", n},
       {"steps", o.steps},
@@ -115,6 +138,8 @@ int run_bench(const BenchOptions& o) {
       {"threads", o.threads},
       {"peak_memory_bytes", peak_rss_bytes()},
       {"baseline_memory_bytes", rss_start},
+      {"anon_memory_bytes", anon_end},
+      {"baseline_anon_memory_bytes", anon_start},
       {"max_x_start", x_start},
       {"max_x_end", max_x(sim.particles())},
       {"law", o.law},

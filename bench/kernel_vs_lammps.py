@@ -70,6 +70,7 @@ def run_runout(data_dir, n, law, steps, threads, cpu=None):
     return {"seconds": d["seconds"], "psps": d["particle_steps_per_second"],
             "max_x_start": d["max_x_start"], "max_x_end": d["max_x_end"],
             "peak_bytes": d["peak_memory_bytes"], "baseline_bytes": d["baseline_memory_bytes"],
+            "anon_bytes": d["anon_memory_bytes"], "baseline_anon_bytes": d["baseline_anon_memory_bytes"],
             "phases": {k: d[f"seconds_{k}"] for k in ("drift", "rebuild", "forces")}}
 
 
@@ -192,9 +193,15 @@ def main():
                 case[f"runout_phase_seconds_{threads}"] = {  # medians [s]
                     k: statistics.median(r["phases"][k] for r in ours) for k in ours[0]["phases"]}
                 case[f"lammps_all_{threads}"] = [r["psps"] for r in peer]
+                # Peak resident set (code pages of mapped files included) and anonymous
+                # memory at the end (heap and stacks: the kernel's arrays, which it never
+                # frees during a run), each less its value before the data file is read.
+                case[f"bytes_per_particle_{threads}"] = statistics.median(
+                    (r["peak_bytes"] - r["baseline_bytes"]) / n for r in ours)
+                case[f"anon_bytes_per_particle_{threads}"] = statistics.median(
+                    (r["anon_bytes"] - r["baseline_anon_bytes"]) / n for r in ours)
                 if threads == 1:
-                    case["bytes_per_particle"] = statistics.median(
-                        (r["peak_bytes"] - r["baseline_bytes"]) / n for r in ours)
+                    case["bytes_per_particle"] = case["bytes_per_particle_1"]
                     case["raw_bytes_per_particle"] = statistics.median(r["peak_bytes"] / n for r in ours)
             f_ours = run_runout(a.data, n, law, a.front_steps, 2)
             f_peer = run_lammps(a.data, n, law, a.front_steps, 2)
@@ -209,7 +216,7 @@ def main():
           f"medians of {a.reps} interleaved runs of {a.steps} steps (1->2: median of the per-rep "
           f"ratios); front after {a.front_steps} steps\n")
     print("| N | law | runout 1T | LAMMPS 1 rank | ratio | runout 2T | LAMMPS 2 ranks | ratio | "
-          "runout 1->2 (LAMMPS) | B/particle | front runout | front LAMMPS | diff |")
+          "runout 1->2 (LAMMPS) | B/particle 1T, 2T (anon 1T, 2T) | front runout | front LAMMPS | diff |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in results["cases"]:
         r1 = c["runout_psps_1"] / c["lammps_psps_1"]
@@ -219,7 +226,9 @@ def main():
         print(f"| {c['particles']} | {c['law']} | {c['runout_psps_1']:.3g} | {c['lammps_psps_1']:.3g} | "
               f"{r1:.2f} | {c['runout_psps_2']:.3g} | {c['lammps_psps_2']:.3g} | {r2:.2f} | {sp:.2f} "
               f"({c['lammps_speedup']:.2f}) | "
-              f"{c['bytes_per_particle']:.0f} | {c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
+              f"{c['bytes_per_particle_1']:.0f}, {c['bytes_per_particle_2']:.0f} "
+              f"({c['anon_bytes_per_particle_1']:.0f}, {c['anon_bytes_per_particle_2']:.0f}) | "
+              f"{c['front_runout_m']:.3f} | {c['front_lammps_m']:.3f} | "
               f"{df:+.2f} % |")
     for c in results["cases"]:
         if c["core_to_core_ns"] and c["core_to_core_ns"][0][0] is not None:

@@ -5,6 +5,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "runout bench failed (${rc}): ${out}")
 endif()
 foreach(key particles steps seconds particle_steps_per_second threads peak_memory_bytes
+            anon_memory_bytes baseline_anon_memory_bytes
             max_x_start max_x_end)
   string(JSON v ERROR_VARIABLE err GET "${out}" ${key})
   if(err)
