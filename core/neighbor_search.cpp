@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -231,8 +232,7 @@ void Simulation::rebuild() {
   PairList old;
   std::swap(old, pairs_);
   PairList next;
-  next.j.swap(old.i);
-  next.j.clear();
+  next.j.swap(old.i);  // its size is kept: scanning in place (step 4) zeroes no more of it
   next.row_start.swap(spare_rows_);
   for (auto* v : {&old.out_fx, &old.out_fy, &old.out_mi, &old.out_mj}) v->clear();
   next.out_fx.swap(old.out_fx);  // sleeping on: the force buffers keep their capacity
@@ -242,7 +242,10 @@ void Simulation::rebuild() {
   // 4. New half list: each thread scans a contiguous range of rows once into a buffer
   //    (thread 0 into the list itself), then the rows are copied into place. Rows are
   //    sorted by j, so the list does not depend on the thread count.
-  const int nthreads = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
+  // A first build (no previous list to size the threads' parts from) runs on one thread,
+  // so that no other thread grows a vector of its own (by doubling, then freed: a hole in
+  // its heap that stays resident).
+  const int nthreads = ni >= s_.parallel_min && had_lists ? omp_get_max_threads() : 1;
   // The attraction range (0 without attraction) extends the cut-off: a pair unlisted at a
   // build is then still beyond the range until the next build (half-skin criterion).
   const double skin = skin_;
@@ -257,13 +260,28 @@ void Simulation::rebuild() {
   // the count advances only past those within the cut-off.
   const std::int64_t line = g.column_major() ? g.ny : g.nx;  // cells per line
   const std::int64_t lines = g.column_major() ? g.nx : g.ny;
-  // Room for need partners in out (its size is the room; the count is the caller's).
-  auto room = [](std::vector<std::uint32_t>& out, std::size_t need) -> std::uint32_t* {
-    if (out.size() < need) out.resize(need <= out.capacity() ? out.capacity() : std::max(need, 2 * out.size()));
-    return out.data();
+  // Where a thread's partners go: in place, a part of the new list from the thread's
+  // offset with room for cap of them; else (or once that is full) a vector, whose size is
+  // the room (the count is the caller's).
+  struct Sink {
+    std::uint32_t* region = nullptr;
+    std::size_t cap = 0;
+    bool in_region = false;
+    std::vector<std::uint32_t>* spill = nullptr;
+    // Room for need partners, the first k of them written.
+    std::uint32_t* room(std::size_t need, std::size_t k) {
+      if (in_region) {
+        if (need <= cap) return region;
+        in_region = false;
+        spill->assign(region, region + k);
+      }
+      std::vector<std::uint32_t>& out = *spill;
+      if (out.size() < need) out.resize(need <= out.capacity() ? out.capacity() : std::max(need, 2 * out.size()));
+      return out.data();
+    }
   };
   // Appends row i's partners to out from index k; returns the new count.
-  auto scan_row = [&](std::size_t i, std::vector<std::uint32_t>& out, std::size_t k) -> std::size_t {
+  auto scan_row = [&](std::size_t i, Sink& out, std::size_t k) -> std::size_t {
     const double* __restrict px = p_.x.data();
     const double* __restrict py = p_.y.data();
     const double* __restrict pr = p_.radius.data();
@@ -279,7 +297,7 @@ void Simulation::rebuild() {
         b0 = cs[own + line - (m > 0 ? 1 : 0)];
         b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
       }
-      std::uint32_t* __restrict o = room(out, k + (a1 - a0) + (b1 - b0));
+      std::uint32_t* __restrict o = out.room(k + (a1 - a0) + (b1 - b0), k);
       for (std::uint32_t j = a0; j < a1; ++j) {
         const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
         o[k] = j;
@@ -298,10 +316,12 @@ void Simulation::rebuild() {
     const std::int64_t cx0 = std::max<std::int64_t>(cxi - 1, 0), cx1 = std::min(cxi + 1, g.nx - 1);
     const std::int64_t cy0 = std::max<std::int64_t>(cyi - 1, 0), cy1 = std::min(cyi + 1, g.ny - 1);
     const std::uint32_t* __restrict idx = sorted.data();
+    std::uint32_t* row = out.room(k, k);
     for (std::int64_t cy = cy0; cy <= cy1; ++cy)
       for (std::int64_t cx = cx0; cx <= cx1; ++cx) {
         const std::size_t c = static_cast<std::size_t>(g.index(cx, cy));
-        std::uint32_t* __restrict o = room(out, k + (cs[c + 1] - cs[c]));
+        std::uint32_t* __restrict o = out.room(k + (cs[c + 1] - cs[c]), k);
+        row = o;
         for (std::uint32_t s = cs[c]; s < cs[c + 1]; ++s) {
           const std::uint32_t j = idx[s];
           const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
@@ -309,30 +329,57 @@ void Simulation::rebuild() {
           k += j > i && dx * dx + dy * dy < cut * cut ? 1 : 0;
         }
       }
-    std::sort(out.data() + first, out.data() + k);
+    std::sort(row + first, row + k);
     return k;
   };
   scan_.resize(static_cast<std::size_t>(nthreads));
   resize_reusing(next.row_start, n + 1);
   next.row_start[0] = 0;
+  // With a previous list to size the parts from, every thread scans in place: into the new
+  // list's partners from its offset (scan_off_), with room for as many as its rows had in
+  // the previous list and 2 % (and 256) to spare; then the parts are moved together. A
+  // thread that runs out of room goes on in a vector of its own (scan_), and the parts are
+  // then joined through a new array. Without one (a first build), thread 0 scans into the
+  // list and the others into their vectors, all grown by doubling.
+  const bool in_place = had_lists;
+  scan_spilled_.assign(static_cast<std::size_t>(nthreads), 0);
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
-    // Thread 0's rows come first: it scans straight into the new list's partners, with room
-    // for all of them (the previous count and 2 % to spare; growth by doubling, should it be
-    // short, would hold up to twice the memory). The others reserve their share.
-    std::vector<std::uint32_t>& buf = t == 0 ? next.j : scan_[t];
-    buf.clear();
-    if (had_lists) {
-      const std::size_t want = t == 0 ? old.size() : old.size() * (i1 - i0) / std::max<std::size_t>(n, 1);
-      // Too little room, or (another thread's buffer, kept) far too much: a first build
-      // grows it by doubling, and the pair count falls as a packing loosens.
-      if (buf.capacity() < want + want / 100 || (t > 0 && buf.capacity() > want + want / 10)) {
-        std::vector<std::uint32_t>().swap(buf);
-        buf.reserve(want + want / 50);
+    if (in_place) {
+#pragma omp single
+      {
+        // The room of next.j (the previous owners' array) is shared out in proportion to
+        // the previous counts; it is grown only when short of 1 % and 64 a thread to spare.
+        const std::size_t had_all = old.size();
+        const std::size_t least = had_all + had_all / 100 + 64 * static_cast<std::size_t>(nt);
+        if (next.j.capacity() < least) {
+          std::vector<std::uint32_t>().swap(next.j);
+          next.j.reserve(had_all + had_all / 50 + 64 * static_cast<std::size_t>(nt));
+        }
+        const std::size_t room_all = next.j.capacity();
+        next.j.resize(room_all);  // it kept its size: only a part beyond that is zeroed
+        const std::size_t extra = room_all - had_all;
+        scan_off_.assign(static_cast<std::size_t>(nt) + 1, 0);
+        for (int u = 0; u < nt; ++u) {
+          const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
+          const std::size_t upto = old.row_start[r1];  // the previous count of rows [0, r1)
+          scan_off_[u + 1] = u + 1 == nt ? room_all
+                                         : upto + (had_all > 0 ? extra * upto / had_all : extra * (u + 1) / nt);
+        }
       }
+    }
+    Sink out;
+    if (in_place) {
+      out.region = next.j.data() + scan_off_[t];
+      out.cap = scan_off_[t + 1] - scan_off_[t];
+      out.in_region = true;
+      out.spill = &scan_[t];
+    } else {
+      out.spill = t == 0 ? &next.j : &scan_[t];
+      out.spill->clear();
     }
     // The count and the row starts go through locals: the vectors' own fields (next.j's
     // beside next.row_start's, scan_'s entries side by side) share cache lines across the
@@ -342,26 +389,55 @@ void Simulation::rebuild() {
     std::size_t len = 0;
     for (std::size_t i = i0; i < i1; ++i) {
       const std::size_t before = len;
-      len = scan_row(i, buf, len);
+      len = scan_row(i, out, len);
       rs[i + 1] = static_cast<std::uint32_t>(len - before);
     }
-    buf.resize(len);
+    if (!out.in_region) out.spill->resize(len);
+    if (in_place && !out.in_region) scan_spilled_[t] = 1;
 #pragma omp barrier
 #pragma omp single
     {
       std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
       const std::size_t np = next.row_start[n];
-      if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps thread 0's rows
-      next.j.resize(np);
-      // A first build grew thread 0's rows by doubling: give the excess back.
-      if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
+      if (!in_place) {
+        if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps thread 0's rows
+        next.j.resize(np);
+        // A first build grew thread 0's rows by doubling: give the excess back.
+        if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
+      } else {
+        bool spilled = false;
+        for (int u = 0; u < nt; ++u) spilled = spilled || scan_spilled_[u] != 0;
+        if (spilled) {
+          ++stats_.list_parts_outgrown;
+          std::vector<std::uint32_t> joined;
+          joined.reserve(np + np / 50);
+          for (int u = 0; u < nt; ++u) {
+            const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
+            const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
+            const std::uint32_t* src = scan_spilled_[u] ? scan_[u].data() : next.j.data() + scan_off_[u];
+            joined.insert(joined.end(), src, src + (next.row_start[r1] - next.row_start[r0]));
+          }
+          next.j.swap(joined);
+        } else {
+          // Each part moves down to its start, no later than its offset, in thread order:
+          // it may cover the room of the parts before it, which have moved, but not the
+          // parts after it (its end is the next part's start, no later than their offsets).
+          for (int u = 1; u < nt; ++u) {
+            const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
+            const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
+            std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[u],
+                         (next.row_start[r1] - next.row_start[r0]) * sizeof(std::uint32_t));
+          }
+        }
+        // Vectors of a first build or of a thread that ran out of room: not kept.
+        for (auto& v : scan_) std::vector<std::uint32_t>().swap(v);
+      }
     }
-    if (t > 0) std::copy(buf.begin(), buf.end(), next.j.begin() + next.row_start[i0]);
-    // Kept for the next build (its share of the pairs, 4 bytes each, on the peak): freed,
-    // it came back with fresh pages that the thread faulted in and zeroed at each build,
-    // and its scan took twice thread 0's (80k disks, 2.0-2.6 ms against 0.9-1.3 ms).
+    if (!in_place && t > 0)
+      std::copy(out.spill->begin(), out.spill->end(), next.j.begin() + next.row_start[i0]);
   }
   const std::size_t np = next.row_start[n];
+  next.j.resize(np);  // in place: the parts' room is beyond np now (its capacity is kept)
   {
     const std::int64_t npi = static_cast<std::int64_t>(np);
     const bool par = npi >= s_.parallel_min;

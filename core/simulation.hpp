@@ -83,6 +83,10 @@ struct SearchStats {
   /// because it asked for a rebuild (pair_pass<.., Drift>, skewed). Depends on the timing;
   /// not part of the state.
   std::uint64_t team_steps_undone = 0;
+  /// List builds in which a thread's part of the new pair list outgrew the room it was
+  /// given (its previous count and a little more; rebuild()), so that the parts were joined
+  /// through a new array. A count of builds; the lists and every result are the same.
+  std::uint64_t list_parts_outgrown = 0;
 };
 
 class Simulation {
@@ -289,7 +293,9 @@ class Simulation {
   // Scratch of the list build (rebuild()), kept from build to build: no allocation and no
   // page faults per build once the sizes settle.
   std::vector<std::uint32_t> cell_of_, cell_start_, sorted_, old_index_;
-  std::vector<std::vector<std::uint32_t>> scan_;  ///< partners found per thread but 0 (kept)
+  std::vector<std::vector<std::uint32_t>> scan_;  ///< partners per thread, where the list has no room
+  std::vector<std::size_t> scan_off_;             ///< threads + 1: each thread's part of the new list
+  std::vector<std::uint8_t> scan_spilled_;        ///< per thread: its part outgrew its room
   std::vector<std::uint32_t> spare_rows_;  ///< N+1: the previous build's row starts
   std::vector<double> spare_f64_;          ///< an 8-byte per-pair array of the previous build
   WallList wc_;

@@ -279,3 +279,76 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
               static_cast<unsigned long long>(a.rebuilds), static_cast<unsigned long long>(b.undone),
               static_cast<unsigned long long>(c.undone), static_cast<unsigned long long>(d.undone));
 }
+
+// The list build scans in place: each thread into its part of the new list, with room for
+// its rows' count in the previous list and a little more. A lattice that contracts towards
+// its centre multiplies its pairs from build to build, so the parts outgrow that room and
+// are joined another way (SearchStats::list_parts_outgrown); the lists and the dynamics
+// must be those of one thread, bit for bit.
+TEST(Determinism, ListPartsThatOutgrowTheirRoomGiveTheSameNumbers) {
+  struct Out {
+    std::vector<double> s;  // x, y, vx, vy by id
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // by id, sorted
+    std::uint64_t outgrown = 0, rebuilds = 0;
+    std::size_t pairs_start = 0;  // listed at the first build
+  };
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Particles p;
+    const int side = 40;
+    const double gap = 1.2, c = 0.5 * gap * (side - 1);  // spacing and centre [m]
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        const double x = gap * i + 0.05 * ((i * 5 + j * 3) % 7) / 6.0, y = gap * j;
+        const auto k = p.add(x, y, 0.25 + 0.05 * ((i * 3 + j * 7) % 5) / 4.0, 2000.0);
+        // Towards the centre at 0.5 (x - c) per second: spacing 1.2 m, falling to the
+        // disks' ~0.6 m diameter in ~1 s, so the pairs within the cut-off multiply.
+        p.vx[k] = -0.5 * (x - c);
+        p.vy[k] = -0.5 * (y - c);
+      }
+    Settings s;
+    s.law = ContactLaw::Hooke;
+    s.dt = 2e-4;
+    s.parallel_min = 0;  // every thread, even for this small scene
+    Simulation sim(p, Walls{}, table_of(hooke_material(2e7, 1e7, 100.0, 50.0, 0.3)), s);
+    sim.set_gravity(0.0, 0.0);
+    sim.prepare();
+    Out o;
+    o.pairs_start = sim.pairs().size();
+    sim.run(5000);
+    const Particles& q = sim.particles();
+    o.s.resize(4 * q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      double* d = o.s.data() + 4 * q.id[i];
+      d[0] = q.x[i];
+      d[1] = q.y[i];
+      d[2] = q.vx[i];
+      d[3] = q.vy[i];
+    }
+    const PairList& l = sim.pairs();
+    for (std::size_t a = 0; a < q.size(); ++a)
+      for (std::uint32_t k = l.row_start[a]; k < l.row_start[a + 1]; ++k)
+        o.pairs.emplace_back(std::min(q.id[a], q.id[l.j[k]]), std::max(q.id[a], q.id[l.j[k]]));
+    std::sort(o.pairs.begin(), o.pairs.end());
+    o.outgrown = sim.stats().list_parts_outgrown;
+    o.rebuilds = sim.stats().rebuilds;
+    omp_set_num_threads(omp_get_num_procs());
+    return o;
+  };
+  const Out a = run(1), b = run(2), c = run(3);
+  // Spacing 1.2 m against a cut-off of at most 0.6 m + skin: no pair at the start; at the
+  // end more than one per disk (a closed square lattice has two).
+  EXPECT_EQ(a.pairs_start, 0u);
+  EXPECT_GT(a.pairs.size(), 1600u) << "the lattice did not close up";
+  EXPECT_GT(b.outgrown, 0u) << "no part outgrew its room: the test did not test the joining";
+  EXPECT_EQ(a.rebuilds, b.rebuilds);
+  EXPECT_EQ(a.pairs, b.pairs) << "2 threads list other pairs";
+  EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
+  EXPECT_EQ(a.pairs, c.pairs) << "3 threads list other pairs";
+  EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
+  std::printf("[ measured ] %llu rebuilds, %zu pairs at the end; builds with a part outgrown: "
+              "%llu on 1 thread, %llu on 2, %llu on 3\n",
+              static_cast<unsigned long long>(a.rebuilds), a.pairs.size(),
+              static_cast<unsigned long long>(a.outgrown), static_cast<unsigned long long>(b.outgrown),
+              static_cast<unsigned long long>(c.outgrown));
+}
