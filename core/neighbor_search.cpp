@@ -337,11 +337,19 @@ void Simulation::rebuild() {
   next.row_start[0] = 0;
   // With a previous list to size the parts from, every thread scans in place: into the new
   // list's partners from its offset (scan_off_), with room for as many as its rows had in
-  // the previous list and 2 % (and 256) to spare; then the parts are moved together. A
-  // thread that runs out of room goes on in a vector of its own (scan_), and the parts are
-  // then joined through a new array. Without one (a first build), thread 0 scans into the
-  // list and the others into their vectors, all grown by doubling.
+  // the previous list and the array's spare capacity shared out in proportion; then the
+  // parts move down into place. A thread that runs out of room goes on in a vector of its
+  // own (scan_), and the parts are then joined through a new array. Without one (a first
+  // build, on one thread), thread 0 scans into the list, grown by doubling.
+  // 5. In the same region, each thread carries the history of its rows' pairs over, one
+  //    array at a time (into the spare, which the old one then becomes), and writes their
+  //    owners. The pair (i, j) in current indices is (lo, hi) in the previous list's, in
+  //    row lo, whose partners are in ascending order; the history is zero if it is not
+  //    there. Each history array looks its pairs up itself, so no array of those indices
+  //    is kept (4 bytes a pair).
   const bool in_place = had_lists;
+  bool spilled = false;  // in place: some part outgrew its room
+  std::size_t np = 0;
   scan_spilled_.assign(static_cast<std::size_t>(nthreads), 0);
 #pragma omp parallel num_threads(nthreads)
   {
@@ -377,8 +385,8 @@ void Simulation::rebuild() {
       out.cap = scan_off_[t + 1] - scan_off_[t];
       out.in_region = true;
       out.spill = &scan_[t];
-    } else {
-      out.spill = t == 0 ? &next.j : &scan_[t];
+    } else {  // one thread
+      out.spill = &next.j;
       out.spill->clear();
     }
     // The count and the row starts go through locals: the vectors' own fields (next.j's
@@ -398,14 +406,13 @@ void Simulation::rebuild() {
 #pragma omp single
     {
       std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
-      const std::size_t np = next.row_start[n];
+      np = next.row_start[n];
       if (!in_place) {
-        if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps thread 0's rows
+        if (next.j.capacity() < np) next.j.reserve(np + np / 50);  // keeps the rows
         next.j.resize(np);
-        // A first build grew thread 0's rows by doubling: give the excess back.
+        // A first build grew the rows by doubling: give the excess back.
         if (next.j.capacity() > np + np / 20) next.j.shrink_to_fit();
       } else {
-        bool spilled = false;
         for (int u = 0; u < nt; ++u) spilled = spilled || scan_spilled_[u] != 0;
         if (spilled) {
           ++stats_.list_parts_outgrown;
@@ -418,73 +425,78 @@ void Simulation::rebuild() {
             joined.insert(joined.end(), src, src + (next.row_start[r1] - next.row_start[r0]));
           }
           next.j.swap(joined);
-        } else {
-          // Each part moves down to its start, no later than its offset, in thread order:
-          // it may cover the room of the parts before it, which have moved, but not the
-          // parts after it (its end is the next part's start, no later than their offsets).
-          for (int u = 1; u < nt; ++u) {
-            const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
-            const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
-            std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[u],
-                         (next.row_start[r1] - next.row_start[r0]) * sizeof(std::uint32_t));
-          }
+          for (auto& v : scan_) std::vector<std::uint32_t>().swap(v);  // not kept
         }
-        // Vectors of a first build or of a thread that ran out of room: not kept.
-        for (auto& v : scan_) std::vector<std::uint32_t>().swap(v);
+      }
+      next.hist_t.swap(spare_f64_);
+      resize_reusing(next.hist_t, np);
+    }
+    if (in_place && !spilled) {
+      // Each part moves down to its start, no later than its offset, in thread order: it
+      // may cover the room of the parts before it, which have moved, but not the parts
+      // after it (its end is the next part's start, no later than their offsets).
+#pragma omp for ordered schedule(static, 1) nowait
+      for (int u = 0; u < nt; ++u) {
+        const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
+        const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
+#pragma omp ordered
+        if (u > 0)
+          std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[u],
+                       (next.row_start[r1] - next.row_start[r0]) * sizeof(std::uint32_t));
       }
     }
-    if (!in_place && t > 0)
-      std::copy(out.spill->begin(), out.spill->end(), next.j.begin() + next.row_start[i0]);
-  }
-  const std::size_t np = next.row_start[n];
-  next.j.resize(np);  // in place: the parts' room is beyond np now (its capacity is kept)
-  {
-    const std::int64_t npi = static_cast<std::int64_t>(np);
-    const bool par = npi >= s_.parallel_min;
-    // One history array at a time: into the spare, which the old one then becomes.
-    const std::int64_t nn = static_cast<std::int64_t>(n);
-    auto carry = [&](std::vector<double>& dst, std::vector<double>& src) {
-      dst.swap(spare_f64_);
-      resize_reusing(dst, np);
-      const double* __restrict s = src.data();
-      const std::uint32_t* __restrict jn = next.j.data();
-      const std::uint32_t* __restrict rs = next.row_start.data();
+    // The history of rows [i0, i1): their partners are this thread's part, in place.
+    auto carry = [&](std::vector<double>& dst, const std::vector<double>& src) {
       double* __restrict d = dst.data();
+      const std::uint32_t* __restrict jn = next.j.data();
+      const std::uint32_t* __restrict rows = next.row_start.data();
+      const std::size_t a0 = i0, a1 = i1;
       if (!had_lists) {
-        std::fill(dst.begin(), dst.end(), 0.0);
-      } else {
-        // The pair (i, j) in current indices is (lo, hi) in the previous list's, in row lo,
-        // whose partners are in ascending order; the history is zero if it is not there.
-        const std::uint32_t* __restrict oi = old_index.data();
-        const std::uint32_t* __restrict ors = old.row_start.data();
-        const std::uint32_t* __restrict oj = old.j.data();
-#pragma omp parallel for schedule(static) if (par)
-        for (std::int64_t i = 0; i < nn; ++i) {
-          const std::uint32_t oa = oi[i];
-          for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) {
-            const std::uint32_t ob = oi[jn[q]];
-            const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
-            double v = 0.0;
-            for (std::uint32_t u = ors[lo]; u < ors[lo + 1]; ++u) {
-              if (oj[u] < hi) continue;
-              if (oj[u] == hi) v = s[u];
-              break;
-            }
-            d[q] = v;
+        std::fill(d + rows[a0], d + rows[a1], 0.0);
+        return;
+      }
+      const double* __restrict sv = src.data();
+      const std::uint32_t* __restrict oi = old_index.data();
+      const std::uint32_t* __restrict ors = old.row_start.data();
+      const std::uint32_t* __restrict oj = old.j.data();
+      for (std::size_t i = a0; i < a1; ++i) {
+        const std::uint32_t oa = oi[i];
+        for (std::uint32_t q = rows[i], q1 = rows[i + 1]; q < q1; ++q) {
+          const std::uint32_t ob = oi[jn[q]];
+          const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
+          double v = 0.0;
+          for (std::uint32_t u = ors[lo]; u < ors[lo + 1]; ++u) {
+            if (oj[u] < hi) continue;
+            if (oj[u] == hi) v = sv[u];
+            break;
           }
+          d[q] = v;
         }
       }
-      spare_f64_.swap(src);
     };
     carry(next.hist_t, old.hist_t);
-    if (rolling_) carry(next.hist_r, old.hist_r);
-    spare_rows_.swap(old.row_start);  // read by carry() until here
-    next.i.swap(old.j);  // read: it takes the new owners
-    resize_reusing(next.i, np);
-#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
-    for (std::int64_t i = 0; i < nn; ++i)
-      for (std::uint32_t q = next.row_start[i]; q < next.row_start[i + 1]; ++q)
-        next.i[q] = static_cast<std::uint32_t>(i);
+#pragma omp barrier
+    if (rolling_) {
+#pragma omp single
+      {
+        spare_f64_.swap(old.hist_t);  // read
+        next.hist_r.swap(spare_f64_);
+        resize_reusing(next.hist_r, np);
+      }
+      carry(next.hist_r, old.hist_r);
+#pragma omp barrier
+    }
+#pragma omp single
+    {
+      spare_f64_.swap(rolling_ ? old.hist_r : old.hist_t);  // read
+      spare_rows_.swap(old.row_start);
+      next.i.swap(old.j);  // read: it takes the new owners
+      resize_reusing(next.i, np);
+      next.j.resize(np);  // in place: the parts' room is beyond np now (its capacity is kept)
+    }
+    std::uint32_t* __restrict owner = next.i.data();
+    for (std::size_t i = i0; i < i1; ++i)
+      for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) owner[q] = static_cast<std::uint32_t>(i);
   }
   pairs_ = std::move(next);
   choose_pair_chunks();
