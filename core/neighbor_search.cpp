@@ -4,8 +4,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -226,8 +226,7 @@ void Simulation::rebuild() {
   //    per-pair arrays are made one at a time, each from the spare 8-byte array of the
   //    previous build (spare_f64_) or an old array already read (no allocation, no page
   //    faults once sizes settle). The previous owners (i) are not needed (rows give them):
-  //    their array takes the new partners. Each history array looks its pairs up in the
-  //    previous list itself, so no array of those indices is kept (4 bytes a pair).
+  //    their array takes the new partners.
   const bool had_lists = pairs_.row_start.size() == n + 1;
   PairList old;
   std::swap(old, pairs_);
@@ -239,9 +238,9 @@ void Simulation::rebuild() {
   next.out_fy.swap(old.out_fy);
   next.out_mi.swap(old.out_mi);
   next.out_mj.swap(old.out_mj);
-  // 4. New half list: each thread scans a contiguous range of rows once into a buffer
-  //    (thread 0 into the list itself), then the rows are copied into place. Rows are
-  //    sorted by j, so the list does not depend on the thread count.
+  // 4. New half list: each thread scans a contiguous range of rows once, into its part of
+  //    the list (below), and the parts are moved together. Rows are sorted by j, so the
+  //    list does not depend on the thread count.
   // A first build (no previous list to size the threads' parts from) runs on one thread,
   // so that no other thread grows a vector of its own (by doubling, then freed: a hole in
   // its heap that stays resident).
@@ -354,8 +353,8 @@ void Simulation::rebuild() {
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
-    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
+    auto first_row = [&](int u) { return n * static_cast<std::size_t>(u) / static_cast<std::size_t>(nt); };
+    const std::size_t i0 = first_row(t), i1 = first_row(t + 1);  // this thread's rows
     if (in_place) {
 #pragma omp single
       {
@@ -372,8 +371,7 @@ void Simulation::rebuild() {
         const std::size_t extra = room_all - had_all;
         scan_off_.assign(static_cast<std::size_t>(nt) + 1, 0);
         for (int u = 0; u < nt; ++u) {
-          const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
-          const std::size_t upto = old.row_start[r1];  // the previous count of rows [0, r1)
+          const std::size_t upto = old.row_start[first_row(u + 1)];  // the previous count of rows before
           scan_off_[u + 1] = u + 1 == nt ? room_all
                                          : upto + (had_all > 0 ? extra * upto / had_all : extra * (u + 1) / nt);
         }
@@ -419,10 +417,8 @@ void Simulation::rebuild() {
           std::vector<std::uint32_t> joined;
           joined.reserve(np + np / 50);
           for (int u = 0; u < nt; ++u) {
-            const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
-            const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
             const std::uint32_t* src = scan_spilled_[u] ? scan_[u].data() : next.j.data() + scan_off_[u];
-            joined.insert(joined.end(), src, src + (next.row_start[r1] - next.row_start[r0]));
+            joined.insert(joined.end(), src, src + (next.row_start[first_row(u + 1)] - next.row_start[first_row(u)]));
           }
           next.j.swap(joined);
           for (auto& v : scan_) std::vector<std::uint32_t>().swap(v);  // not kept
@@ -437,8 +433,7 @@ void Simulation::rebuild() {
       // after it (its end is the next part's start, no later than their offsets).
 #pragma omp for ordered schedule(static, 1) nowait
       for (int u = 0; u < nt; ++u) {
-        const std::size_t r0 = n * static_cast<std::size_t>(u) / nt;
-        const std::size_t r1 = n * static_cast<std::size_t>(u + 1) / nt;
+        const std::size_t r0 = first_row(u), r1 = first_row(u + 1);
 #pragma omp ordered
         if (u > 0)
           std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[u],
