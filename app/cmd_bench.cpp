@@ -127,8 +127,9 @@ int run_bench(const BenchOptions& o) {
   sim.run(o.steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t n = sim.particles().size();
-  // The kernel's arrays keep their capacity from build to build (no array is freed during
-  // the run), so the anonymous memory at the end, with the simulation alive, is its peak.
+  // The kernel's arrays keep their capacity from build to build, so the anonymous memory
+  // at the end, with the simulation alive, is its peak to within one array of n indices
+  // (4 bytes a disk), which a list build frees after re-ordering and allocates at the next.
   const std::size_t anon_end = anon_rss_bytes();
   nlohmann::json out = {
       {"particles", n},

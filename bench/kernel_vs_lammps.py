@@ -194,8 +194,8 @@ def main():
                     k: statistics.median(r["phases"][k] for r in ours) for k in ours[0]["phases"]}
                 case[f"lammps_all_{threads}"] = [r["psps"] for r in peer]
                 # Peak resident set (code pages of mapped files included) and anonymous
-                # memory at the end (heap and stacks: the kernel's arrays, which it never
-                # frees during a run), each less its value before the data file is read.
+                # memory at the end (heap and stacks: the kernel's arrays, which keep their
+                # capacity), each less its value before the data file is read.
                 case[f"bytes_per_particle_{threads}"] = statistics.median(
                     (r["peak_bytes"] - r["baseline_bytes"]) / n for r in ours)
                 case[f"anon_bytes_per_particle_{threads}"] = statistics.median(
