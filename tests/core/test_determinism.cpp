@@ -20,6 +20,20 @@ struct Final {
   std::size_t pair_blocks = 0;    // blocks of Simulation::kBlock pairs
 };
 
+// x, y, vx, vy and omega of each particle, by id (5 per particle).
+std::vector<double> state_by_id(const Particles& q) {
+  std::vector<double> s(5 * q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    double* d = s.data() + 5 * q.id[i];
+    d[0] = q.x[i];
+    d[1] = q.y[i];
+    d[2] = q.vx[i];
+    d[3] = q.vy[i];
+    d[4] = q.omega[i];
+  }
+  return s;
+}
+
 // Positions by id and the pair pass's chunking at the end; restores the thread count.
 Final final_of(const Simulation& sim) {
   Final f;
@@ -241,16 +255,7 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
     sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
     sim.run(1500);
     Out o;
-    const Particles& q = sim.particles();
-    o.s.resize(5 * q.size());
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      double* d = o.s.data() + 5 * q.id[i];
-      d[0] = q.x[i];
-      d[1] = q.y[i];
-      d[2] = q.vx[i];
-      d[3] = q.vy[i];
-      d[4] = q.omega[i];
-    }
+    o.s = state_by_id(sim.particles());
     o.rebuilds = sim.stats().rebuilds;
     o.undone = sim.stats().team_steps_undone;
     omp_set_num_threads(omp_get_num_procs());
@@ -287,7 +292,7 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
 // must be those of one thread, bit for bit.
 TEST(Determinism, ListPartsThatOutgrowTheirRoomGiveTheSameNumbers) {
   struct Out {
-    std::vector<double> s;  // x, y, vx, vy by id
+    std::vector<double> s;  // state_by_id()
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // by id, sorted
     std::uint64_t outgrown = 0, rebuilds = 0;
     std::size_t pairs_start = 0;  // listed at the first build
@@ -317,14 +322,7 @@ TEST(Determinism, ListPartsThatOutgrowTheirRoomGiveTheSameNumbers) {
     o.pairs_start = sim.pairs().size();
     sim.run(5000);
     const Particles& q = sim.particles();
-    o.s.resize(4 * q.size());
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      double* d = o.s.data() + 4 * q.id[i];
-      d[0] = q.x[i];
-      d[1] = q.y[i];
-      d[2] = q.vx[i];
-      d[3] = q.vy[i];
-    }
+    o.s = state_by_id(q);
     const PairList& l = sim.pairs();
     for (std::size_t a = 0; a < q.size(); ++a)
       for (std::uint32_t k = l.row_start[a]; k < l.row_start[a + 1]; ++k)
