@@ -200,8 +200,7 @@ def main():
                     (r["peak_bytes"] - r["baseline_bytes"]) / n for r in ours)
                 case[f"anon_bytes_per_particle_{threads}"] = statistics.median(
                     (r["anon_bytes"] - r["baseline_anon_bytes"]) / n for r in ours)
-                if threads == 1:
-                    case["bytes_per_particle"] = case["bytes_per_particle_1"]
+                if threads == 1:  # (result files up to run 41 also have bytes_per_particle, the 1-thread copy)
                     case["raw_bytes_per_particle"] = statistics.median(r["peak_bytes"] / n for r in ours)
             f_ours = run_runout(a.data, n, law, a.front_steps, 2)
             f_peer = run_lammps(a.data, n, law, a.front_steps, 2)
