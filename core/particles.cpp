@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <numbers>
+#include <vector>
 
 namespace runout::core {
 
@@ -36,6 +37,35 @@ std::uint32_t Particles::add(double px, double py, double r, double rho, std::ui
   material.push_back(mat);
   id.push_back(new_id);
   return new_id;
+}
+
+namespace {
+template <class T>
+std::vector<T> padded_copy(const std::vector<T>& v) {
+  std::vector<T> c;
+  if (v.empty()) return c;  // fx_ext and fy_ext, unused
+  c.reserve(v.size() + Particles::kPadBytes / sizeof(T));
+  c.assign(v.begin(), v.end());
+  return c;
+}
+}  // namespace
+
+// All new arrays are allocated before any old one is freed, so that each new one starts
+// past the spare room of the one before it. Measured (5k hooke, 2 threads, vCPUs ~370 ns
+// apart; the arrays had been allocated one after another, 16 B apart): 1.029-1.034x as
+// many particle-steps per second with 4 kB, 1.007 with 64 B, 1.012 with 512 B, and no more
+// with 16 kB (10 paired rounds each; bench/RESULTS.md, 2026-12-22).
+void Particles::pad_arrays() {
+  std::vector<std::vector<double>*> d = {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius,
+                                         &mass, &inv_mass, &inv_inertia, &fx_ext, &fy_ext};
+  std::vector<std::vector<double>> nd;
+  nd.reserve(d.size());
+  for (auto* v : d) nd.push_back(padded_copy(*v));
+  std::vector<std::uint16_t> nmat = padded_copy(material);
+  std::vector<std::uint32_t> nid = padded_copy(id);
+  for (std::size_t k = 0; k < d.size(); ++k) d[k]->swap(nd[k]);
+  material.swap(nmat);
+  id.swap(nid);
 }
 
 void Particles::fix(std::size_t i) {

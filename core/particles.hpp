@@ -39,6 +39,14 @@ struct Particles {
                std::vector<std::uint32_t>& scratch32, bool forces_zero);
 
   void reserve(std::size_t n);
+
+  /// Moves every per-particle array to a new allocation with kPadBytes of spare capacity
+  /// past its end, so that no two arrays share a memory page: the threads split the disks
+  /// by index, and where one array's end (the last thread's disks) shares a page with the
+  /// next array's start (the first thread's), the cores' prefetchers pull each other's
+  /// lines. Values, sizes and the order of the arrays are kept.
+  void pad_arrays();
+  static constexpr std::size_t kPadBytes = 4096;
 };
 
 /// Disk mass per unit thickness [kg]: m = rho*pi*r^2 (PFC2D, t = 1 m).

@@ -186,6 +186,7 @@ Simulation::Simulation(Particles particles, Walls walls, MaterialTable materials
   if (s_.skin < 0.0 || !std::isfinite(s_.skin))
     throw InputError("skin = " + num(s_.skin) + " m is invalid; need >= 0 (0 = automatic)");
   skin_ = s_.skin > 0.0 ? s_.skin : 0.2 * std::max(r_max_, 1e-12);
+  p_.pad_arrays();  // no page shared by two arrays: the threads split them by index
   rolling_ = mat_.any_rolling();
   range_ = mat_.attraction_range();
   attract_ = range_ > 0.0;

@@ -1,6 +1,6 @@
 // Particles::reorder (core/particles.cpp): every per-particle array follows the permutation,
 // through the paths it takes (arrays two at a time, an odd one out with the material ids,
-// forces left alone when zero) on one thread and on a team.
+// forces left alone when zero) on one thread and on a team; and Particles::pad_arrays.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -119,4 +119,38 @@ TEST(Particles, ReorderWithoutScratchMovesTheForces) {
   const auto o = shuffled(300);
   after.reorder(o);
   expect_permuted(before, after, o, true);
+}
+
+// Particles::pad_arrays: the values stay, and no memory page holds data of two arrays (each
+// array has a page of spare room past its end, so whatever the allocator's order, a page
+// with data of one array holds at most spare room of another). Then a re-ordering keeps the
+// spare room (the arrays keep their capacity).
+TEST(Particles, PaddedArraysShareNoPageAndKeepTheirValues) {
+  const Particles before = tagged(5000, true);
+  Particles p = before;
+  p.pad_arrays();
+  std::vector<std::uint32_t> same(before.size());
+  std::iota(same.begin(), same.end(), 0u);
+  expect_permuted(before, p, same, true);  // every array, values and material and id
+  struct Span {
+    std::uintptr_t first_page, last_page;
+  };
+  auto pages = [](const auto& v) {
+    const auto a = reinterpret_cast<std::uintptr_t>(v.data());
+    const auto e = a + v.size() * sizeof(v[0]) - 1;
+    return Span{a / 4096, e / 4096};
+  };
+  const std::vector<Span> spans = {
+      pages(p.x),      pages(p.y),      pages(p.vx),     pages(p.vy),          pages(p.omega),
+      pages(p.fx),     pages(p.fy),     pages(p.moment), pages(p.radius),      pages(p.mass),
+      pages(p.inv_mass), pages(p.inv_inertia), pages(p.fx_ext), pages(p.fy_ext), pages(p.material),
+      pages(p.id)};
+  for (std::size_t a = 0; a < spans.size(); ++a)
+    for (std::size_t b = a + 1; b < spans.size(); ++b)
+      EXPECT_TRUE(spans[a].last_page < spans[b].first_page || spans[b].last_page < spans[a].first_page)
+          << "arrays " << a << " and " << b << " share a page";
+  const std::size_t cap = p.x.capacity();
+  EXPECT_GE(cap, p.x.size() + Particles::kPadBytes / sizeof(double));
+  p.reorder(shuffled(5000));
+  EXPECT_EQ(p.x.capacity(), cap);
 }
