@@ -11,11 +11,12 @@ double disk_mass(double rho, double r) { return rho * std::numbers::pi * r * r; 
 double disk_inertia(double mass, double r) { return 0.5 * mass * r * r; }
 
 void Particles::reserve(std::size_t n) {
+  // With the spare room of pad_arrays(), which then has nothing to move.
   for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
                   &inv_inertia})
-    v->reserve(n);
-  material.reserve(n);
-  id.reserve(n);
+    v->reserve(n + kPadBytes / sizeof(double));
+  material.reserve(n + kPadBytes / sizeof(std::uint16_t));
+  id.reserve(n + kPadBytes / sizeof(std::uint32_t));
 }
 
 std::uint32_t Particles::add(double px, double py, double r, double rho, std::uint16_t mat) {
@@ -40,32 +41,30 @@ std::uint32_t Particles::add(double px, double py, double r, double rho, std::ui
 }
 
 namespace {
+// Gives v the spare room of pad_arrays() if it has not got it (an empty array, fx_ext and
+// fy_ext unused, stays as it is). One array at a time: a page past each array's end keeps
+// its data off every page of another's, wherever the allocator puts it.
 template <class T>
-std::vector<T> padded_copy(const std::vector<T>& v) {
+void pad(std::vector<T>& v) {
+  const std::size_t room = v.size() + Particles::kPadBytes / sizeof(T);
+  if (v.empty() || v.capacity() >= room) return;
   std::vector<T> c;
-  if (v.empty()) return c;  // fx_ext and fy_ext, unused
-  c.reserve(v.size() + Particles::kPadBytes / sizeof(T));
+  c.reserve(room);
   c.assign(v.begin(), v.end());
-  return c;
+  v.swap(c);
 }
 }  // namespace
 
-// All new arrays are allocated before any old one is freed, so that each new one starts
-// past the spare room of the one before it. Measured (5k hooke, 2 threads, vCPUs ~370 ns
-// apart; the arrays had been allocated one after another, 16 B apart): 1.029-1.034x as
-// many particle-steps per second with 4 kB, 1.007 with 64 B, 1.012 with 512 B, and no more
-// with 16 kB (10 paired rounds each; bench/RESULTS.md, 2026-12-22).
+// Measured (5k hooke, 2 threads, vCPUs ~370 ns apart; the arrays had been allocated one
+// after another, 16 B apart): 1.029-1.034x as many particle-steps per second with 4 kB,
+// 1.007 with 64 B, 1.012 with 512 B, and no more with 16 kB (10 paired rounds each;
+// bench/RESULTS.md, 2026-12-22).
 void Particles::pad_arrays() {
-  std::vector<std::vector<double>*> d = {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius,
-                                         &mass, &inv_mass, &inv_inertia, &fx_ext, &fy_ext};
-  std::vector<std::vector<double>> nd;
-  nd.reserve(d.size());
-  for (auto* v : d) nd.push_back(padded_copy(*v));
-  std::vector<std::uint16_t> nmat = padded_copy(material);
-  std::vector<std::uint32_t> nid = padded_copy(id);
-  for (std::size_t k = 0; k < d.size(); ++k) d[k]->swap(nd[k]);
-  material.swap(nmat);
-  id.swap(nid);
+  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &moment, &radius, &mass, &inv_mass,
+                  &inv_inertia, &fx_ext, &fy_ext})
+    pad(*v);
+  pad(material);
+  pad(id);
 }
 
 void Particles::fix(std::size_t i) {

@@ -40,11 +40,12 @@ struct Particles {
 
   void reserve(std::size_t n);
 
-  /// Moves every per-particle array to a new allocation with kPadBytes of spare capacity
-  /// past its end, so that no two arrays share a memory page: the threads split the disks
-  /// by index, and where one array's end (the last thread's disks) shares a page with the
-  /// next array's start (the first thread's), the cores' prefetchers pull each other's
-  /// lines. Values, sizes and the order of the arrays are kept.
+  /// Gives every per-particle array kPadBytes of spare capacity past its end (moving it to
+  /// a new allocation where it has less), so that no memory page holds data of two arrays:
+  /// the threads split the disks by index, and where one array's end (the last thread's
+  /// disks) shares a page with the next array's start (the first thread's), the cores'
+  /// prefetchers pull each other's lines. Values and sizes are kept. reserve() leaves that
+  /// room already.
   void pad_arrays();
   static constexpr std::size_t kPadBytes = 4096;
 };

@@ -153,4 +153,19 @@ TEST(Particles, PaddedArraysShareNoPageAndKeepTheirValues) {
   EXPECT_GE(cap, p.x.size() + Particles::kPadBytes / sizeof(double));
   p.reorder(shuffled(5000));
   EXPECT_EQ(p.x.capacity(), cap);
+  const double* at = p.x.data();
+  p.pad_arrays();  // the room is there: nothing moves
+  EXPECT_EQ(p.x.data(), at);
+}
+
+// reserve() leaves the room of pad_arrays(), so that a scene read with it is not copied.
+TEST(Particles, ReservedArraysNeedNoPadding) {
+  Particles p;
+  p.reserve(1000);
+  for (int i = 0; i < 1000; ++i) p.add(0.5 * i, 0.0, 0.1, 2000.0);
+  const double* at = p.vx.data();
+  const std::uint32_t* id_at = p.id.data();
+  p.pad_arrays();
+  EXPECT_EQ(p.vx.data(), at);
+  EXPECT_EQ(p.id.data(), id_at);
 }
