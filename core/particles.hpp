@@ -43,9 +43,10 @@ struct Particles {
   /// Gives every per-particle array kPadBytes of spare capacity past its end (moving it to
   /// a new allocation where it has less), so that no memory page holds data of two arrays:
   /// the threads split the disks by index, and where one array's end (the last thread's
-  /// disks) shares a page with the next array's start (the first thread's), the cores'
-  /// prefetchers pull each other's lines. Values and sizes are kept. reserve() leaves that
-  /// room already.
+  /// disks) shared a page with the next array's start (the first thread's), the first
+  /// thread's passes over its first disks ran several times slower (likely the cores'
+  /// prefetchers, which work within a page, taking each other's lines). Values and sizes
+  /// are kept. reserve() leaves that room already.
   void pad_arrays();
   static constexpr std::size_t kPadBytes = 4096;
 };
