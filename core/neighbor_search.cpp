@@ -142,62 +142,98 @@ void Simulation::rebuild() {
   ++stats_.rebuilds;
 
   // 1. Bin particles into cells of size >= 2 r_max + skin: every listed pair lies in
-  //    neighbouring cells.
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-  {
-    // On the threads, each reading what it drifted (min and max are exact in any order).
-    const std::int64_t nn = static_cast<std::int64_t>(n);
-    const double* __restrict px = p_.x.data();
-    const double* __restrict py = p_.y.data();
-#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) \
-    if (nn >= s_.parallel_min)
-    for (std::int64_t i = 0; i < nn; ++i) {
-      xmin = std::min(xmin, px[i]);
-      xmax = std::max(xmax, px[i]);
-      ymin = std::min(ymin, py[i]);
-      ymax = std::max(ymax, py[i]);
-    }
-  }
-  if (n == 0) xmin = xmax = ymin = ymax = 0.0;
-  const Grid g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_ + range_,
-                           std::max<std::size_t>(2 * n, 64));
-  const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
+  //    neighbouring cells. 2. Optionally re-order the particles in cell order for cache
+  //    locality; old_index maps a current index to the one the previous lists used. Both
+  //    in one parallel region, each thread over its part of the disks, with the serial parts
+  //    run by the last thread to arrive at a TeamBarrier (~0.3 us, against ~1.3 us for an
+  //    OpenMP barrier and ~2.9 us for a region on the 2-vCPU VM; bench/RESULTS.md).
+  const std::int64_t ni = static_cast<std::int64_t>(n);
+  const bool reorder = s_.reorder_every > 0 &&
+                       (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
   // Scratch arrays are members, kept from build to build: no allocation, no page faults.
   std::vector<std::uint32_t>& cell_of = cell_of_;
   std::vector<std::uint32_t>& cell_start = cell_start_;
   std::vector<std::uint32_t>& sorted = sorted_;  // particle indices in cell order
-  resize_reusing(cell_of, n);
-  cell_start.assign(ncell + 1, 0);
-  const std::int64_t ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
-  for (std::int64_t i = 0; i < ni; ++i)
-    cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
-  for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
-  std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
-  // Counting sort: cell_start[c] advances to the end of cell c as it fills, then the
-  // starts are shifted back in place. (On one thread: split between two, with counts per
-  // thread, it took 0.37 ms per build against 0.10 ms, 20k disks.)
-  resize_reusing(sorted, n);
-  for (std::size_t i = 0; i < n; ++i) sorted[cell_start[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  for (std::size_t c = ncell; c > 0; --c) cell_start[c] = cell_start[c - 1];
-  cell_start[0] = 0;
-
-  // 2. Optionally re-order the particles in cell order for cache locality. old_index maps
-  //    a current index to the one the previous lists used.
   std::vector<std::uint32_t>& old_index = old_index_;
+  resize_reusing(cell_of, n);
+  resize_reusing(sorted, n);
   resize_reusing(old_index, n);
-  std::iota(old_index.begin(), old_index.end(), 0u);
-  const bool reorder = s_.reorder_every > 0 &&
-                       (stats_.rebuilds - 1) % static_cast<std::uint64_t>(s_.reorder_every) == 0;
+  std::vector<std::uint16_t> scratch16;
   if (reorder) {
     // Scratch: the spare, and the previous owners (pairs_.i), idle until step 3, which
-    // reuses them. After a drift without sleeping (forces_zeroed_), the forces are zero.
-    p_.reorder(sorted, spare_f64_, pairs_.i, forces_zeroed_);
+    // reuses them; both are usually long enough (~2.3 n pairs in dense packings).
+    if (spare_f64_.size() < 2 * n) spare_f64_.resize(2 * n);
+    if (pairs_.i.size() < n) pairs_.i.resize(n);
+    scratch16.resize(n);  // 2 bytes per particle
+  }
+  const int nreq = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
+  std::vector<double> boxes(8 * static_cast<std::size_t>(nreq));  // per thread: x0, x1, y0, y1, 64 B apart
+  double xmin = 0.0, ymin = 0.0, xmax = 0.0, ymax = 0.0;
+  Grid g;
+#pragma omp parallel num_threads(nreq) if (nreq > 1)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    {
+      // Each thread reading what it drifted (min and max are exact in any order).
+      const double* __restrict px = p_.x.data();
+      const double* __restrict py = p_.y.data();
+      double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        x0 = std::min(x0, px[i]);
+        x1 = std::max(x1, px[i]);
+        y0 = std::min(y0, py[i]);
+        y1 = std::max(y1, py[i]);
+      }
+      double* b = boxes.data() + 8 * static_cast<std::size_t>(t);
+      b[0] = x0;
+      b[1] = x1;
+      b[2] = y0;
+      b[3] = y1;
+    }
+    build_sync_.arrive_and_wait(nt, [&] {
+      xmin = ymin = std::numeric_limits<double>::infinity();
+      xmax = ymax = -xmin;
+      for (int u = 0; u < nt; ++u) {
+        const double* b = boxes.data() + 8 * static_cast<std::size_t>(u);
+        xmin = std::min(xmin, b[0]);
+        xmax = std::max(xmax, b[1]);
+        ymin = std::min(ymin, b[2]);
+        ymax = std::max(ymax, b[3]);
+      }
+      if (n == 0) xmin = xmax = ymin = ymax = 0.0;
+      g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_ + range_, std::max<std::size_t>(2 * n, 64));
+      cell_start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
+    });
+    auto bin = [&] {
+      for (std::size_t i = i0; i < i1; ++i)
+        cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
+    };
+    bin();
+    if (!reorder)
+      for (std::size_t i = i0; i < i1; ++i) old_index[i] = static_cast<std::uint32_t>(i);
+    build_sync_.arrive_and_wait(nt, [&] {
+      // Counting sort: cell_start[c] advances to the end of cell c as it fills, then the
+      // starts are shifted back in place. (On one thread: split between two, with counts
+      // per thread, it took 0.37 ms per build against 0.10 ms, 20k disks.)
+      const std::size_t ncell = cell_start.size() - 1;
+      for (std::size_t i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
+      std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
+      for (std::size_t i = 0; i < n; ++i) sorted[cell_start[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+      for (std::size_t c = ncell; c > 0; --c) cell_start[c] = cell_start[c - 1];
+      cell_start[0] = 0;
+    });
+    if (reorder) {
+      // After a drift without sleeping (forces_zeroed_), the forces are zero.
+      p_.reorder_part(sorted, spare_f64_.data(), spare_f64_.data() + n, pairs_.i.data(), scratch16.data(),
+                      forces_zeroed_, i0, i1, [&] { build_sync_.arrive_and_wait(nt, [] {}); });
+      bin();  // the disks this thread has just copied back
+    }
+  }
+  if (reorder) {
     old_index.swap(sorted);
     std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept (peak memory)
-#pragma omp parallel for schedule(static) if (ni >= s_.parallel_min)
-    for (std::int64_t k = 0; k < ni; ++k)
-      cell_of[k] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[k]), g.cy(p_.y[k])));
   }
 
   // Sleep states follow the re-ordering.
@@ -356,8 +392,7 @@ void Simulation::rebuild() {
     auto first_row = [&](int u) { return n * static_cast<std::size_t>(u) / static_cast<std::size_t>(nt); };
     const std::size_t i0 = first_row(t), i1 = first_row(t + 1);  // this thread's rows
     if (in_place) {
-#pragma omp single
-      {
+      build_sync_.arrive_and_wait(nt, [&] {
         // The room of next.j (the previous owners' array) is shared out in proportion to
         // the previous counts; it is grown only when short of 1 % and 64 a thread to spare.
         const std::size_t had_all = old.size();
@@ -375,7 +410,7 @@ void Simulation::rebuild() {
           scan_off_[u + 1] = u + 1 == nt ? room_all
                                          : upto + (had_all > 0 ? extra * upto / had_all : extra * (u + 1) / nt);
         }
-      }
+      });
     }
     Sink out;
     if (in_place) {
@@ -400,9 +435,7 @@ void Simulation::rebuild() {
     }
     if (!out.in_region) out.spill->resize(len);
     if (in_place && !out.in_region) scan_spilled_[t] = 1;
-#pragma omp barrier
-#pragma omp single
-    {
+    build_sync_.arrive_and_wait(nt, [&] {
       std::partial_sum(next.row_start.begin(), next.row_start.end(), next.row_start.begin());
       np = next.row_start[n];
       if (!in_place) {
@@ -426,19 +459,19 @@ void Simulation::rebuild() {
       }
       next.hist_t.swap(spare_f64_);
       resize_reusing(next.hist_t, np);
-    }
+      parts_moved_.reset(nt);
+    });
     if (in_place && !spilled) {
       // Each part moves down to its start, no later than its offset, in thread order: it
       // may cover the room of the parts before it, which have moved, but not the parts
       // after it (its end is the next part's start, no later than their offsets).
-#pragma omp for ordered schedule(static, 1) nowait
-      for (int u = 0; u < nt; ++u) {
-        const std::size_t r0 = first_row(u), r1 = first_row(u + 1);
-#pragma omp ordered
-        if (u > 0)
-          std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[u],
-                       (next.row_start[r1] - next.row_start[r0]) * sizeof(std::uint32_t));
+      if (t > 0) {
+        parts_moved_.wait(t - 1);
+        const std::size_t r0 = first_row(t), r1 = first_row(t + 1);
+        std::memmove(next.j.data() + next.row_start[r0], next.j.data() + scan_off_[t],
+                     (next.row_start[r1] - next.row_start[r0]) * sizeof(std::uint32_t));
       }
+      parts_moved_.post(t);
     }
     // The history of rows [i0, i1): their partners are this thread's part, in place.
     auto carry = [&](std::vector<double>& dst, const std::vector<double>& src) {
@@ -470,25 +503,21 @@ void Simulation::rebuild() {
       }
     };
     carry(next.hist_t, old.hist_t);
-#pragma omp barrier
     if (rolling_) {
-#pragma omp single
-      {
+      build_sync_.arrive_and_wait(nt, [&] {
         spare_f64_.swap(old.hist_t);  // read
         next.hist_r.swap(spare_f64_);
         resize_reusing(next.hist_r, np);
-      }
+      });
       carry(next.hist_r, old.hist_r);
-#pragma omp barrier
     }
-#pragma omp single
-    {
+    build_sync_.arrive_and_wait(nt, [&] {
       spare_f64_.swap(rolling_ ? old.hist_r : old.hist_t);  // read
       spare_rows_.swap(old.row_start);
       next.i.swap(old.j);  // read: it takes the new owners
       resize_reusing(next.i, np);
       next.j.resize(np);  // in place: the parts' room is beyond np now (its capacity is kept)
-    }
+    });
     std::uint32_t* __restrict owner = next.i.data();
     for (std::size_t i = i0; i < i1; ++i)
       for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) owner[q] = static_cast<std::uint32_t>(i);
@@ -559,16 +588,14 @@ void Simulation::rebuild() {
           out.touching.push_back(touching);
         }
       }
-#pragma omp barrier
-#pragma omp single
-      {
+      build_sync_.arrive_and_wait(nt, [&] {
         std::partial_sum(wnext.start.begin(), wnext.start.end(), wnext.start.begin());
         const std::size_t nw = wnext.start[n];
         wnext.feature.resize(nw);
         wnext.hist_t.resize(nw);
         if (rolling_) wnext.hist_r.resize(nw);
         wnext.touching.resize(nw);
-      }
+      });
       // The other threads' rows into place, after thread 0's.
       if (t > 0) {
         const std::size_t o = wnext.start[i0];
@@ -602,7 +629,7 @@ void Simulation::choose_pair_chunks() {
   std::vector<std::uint32_t> blk_jmax(nblk, 0);
   const std::int64_t nbi = static_cast<std::int64_t>(nblk);
   const std::uint32_t* jj = pairs_.j.data();
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= s_.parallel_min)
+#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= 8 * s_.parallel_min)
   for (std::int64_t b = 0; b < nbi; ++b) {
     std::uint32_t m = 0;
     const std::size_t q1 = std::min(np, static_cast<std::size_t>(b + 1) * kBlock);

@@ -1,5 +1,7 @@
 #include "core/particles.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <numbers>
@@ -72,48 +74,6 @@ void Particles::fix(std::size_t i) {
   inv_inertia[i] = 0.0;
 }
 
-namespace {
-// Applies the permutation to the arrays a and b through the scratch arrays ta and tb (each
-// of length >= n): copied back, not swapped, so that the arrays keep their capacity and the
-// scratch arrays theirs. Called by every thread of a team (an orphaned loop): the gather, a
-// barrier (a and b are read everywhere), then each thread copies back the indices it
-// gathered, so that each part ends in the cache of the thread that the next passes give it
-// (the same static split of [0, n)), not all in the one that would copy alone. No barrier
-// after the copy: the next gather into the scratch writes, on each thread, only the indices
-// this thread has just copied. Two arrays a barrier: with one, the barriers of the 14
-// arrays were much of a re-ordering at 5k disks on two vCPUs far apart (paired A/B, with the
-// forces left out when zero: list builds 1.14x faster; bench/RESULTS.md, 2026-12-15).
-template <class A, class B>
-void permute2(std::vector<A>& a, A* __restrict ta, std::vector<B>& b, B* __restrict tb,
-              const std::vector<std::uint32_t>& order) {
-  const std::int64_t n = static_cast<std::int64_t>(order.size());
-  A* __restrict da = a.data();
-  B* __restrict db = b.data();
-  const std::uint32_t* __restrict o = order.data();
-#pragma omp for schedule(static)
-  for (std::int64_t k = 0; k < n; ++k) {
-    ta[k] = da[o[k]];
-    tb[k] = db[o[k]];
-  }
-#pragma omp for schedule(static) nowait
-  for (std::int64_t k = 0; k < n; ++k) {
-    da[k] = ta[k];
-    db[k] = tb[k];
-  }
-}
-// The same for one array.
-template <class A>
-void permute1(std::vector<A>& a, A* __restrict ta, const std::vector<std::uint32_t>& order) {
-  const std::int64_t n = static_cast<std::int64_t>(order.size());
-  A* __restrict da = a.data();
-  const std::uint32_t* __restrict o = order.data();
-#pragma omp for schedule(static)
-  for (std::int64_t k = 0; k < n; ++k) ta[k] = da[o[k]];
-#pragma omp for schedule(static) nowait
-  for (std::int64_t k = 0; k < n; ++k) da[k] = ta[k];
-}
-}  // namespace
-
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
   std::vector<double> tmp;
   std::vector<std::uint32_t> tmp32;
@@ -128,22 +88,14 @@ void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<dou
   if (scratch.size() < 2 * n) scratch.resize(2 * n);
   if (scratch32.size() < n) scratch32.resize(n);
   std::vector<std::uint16_t> tmp16(n);  // 2 bytes per particle
-  double* t0 = scratch.data();
-  double* t1 = scratch.data() + n;
-  // Forces that are zero everywhere stay so under any permutation.
-  std::vector<std::vector<double>*> arrays = {&x, &y, &vx, &vy, &omega, &radius, &mass, &inv_mass, &inv_inertia};
-  if (!forces_zero) arrays.insert(arrays.end(), {&fx, &fy, &moment});
-  if (!fx_ext.empty()) arrays.insert(arrays.end(), {&fx_ext, &fy_ext});
-  const std::size_t na = arrays.size();
 #pragma omp parallel if (n >= 4096)
   {
-    for (std::size_t a = 0; a + 1 < na; a += 2) permute2(*arrays[a], t0, *arrays[a + 1], t1, order);
-    if (na % 2 == 1) {
-      permute2(*arrays[na - 1], t0, material, tmp16.data(), order);
-      permute1(id, scratch32.data(), order);
-    } else {
-      permute2(material, tmp16.data(), id, scratch32.data(), order);
-    }
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    reorder_part(order, scratch.data(), scratch.data() + n, scratch32.data(), tmp16.data(), forces_zero,
+                 n * t / nt, n * (t + 1) / nt, [] {
+#pragma omp barrier
+                 });
   }
 }
 

@@ -38,6 +38,13 @@ struct Particles {
   void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                std::vector<std::uint32_t>& scratch32, bool forces_zero);
 
+  /// Thread t's part of reorder(): the new indices [k0, k1), called by every thread of a
+  /// team inside a parallel region, whose parts cover [0, n). sync() is a barrier of the
+  /// whole team. Scratch: t0 and t1 (doubles), t32 and t16, n each.
+  template <class Sync>
+  void reorder_part(const std::vector<std::uint32_t>& order, double* t0, double* t1, std::uint32_t* t32,
+                    std::uint16_t* t16, bool forces_zero, std::size_t k0, std::size_t k1, Sync&& sync);
+
   void reserve(std::size_t n);
 
   /// Gives every per-particle array kPadBytes of spare capacity past its end (moving it to
@@ -50,6 +57,56 @@ struct Particles {
   void pad_arrays();
   static constexpr std::size_t kPadBytes = 4096;
 };
+
+namespace detail {
+// Applies the permutation to [k0, k1) of a (and b, unless null) through the scratch ta (tb):
+// copied back, not swapped, so that the arrays keep their capacity and the scratch theirs.
+// The gather, a barrier (a and b are read everywhere), then each thread copies back the
+// indices it gathered, so that each part ends in the cache of the thread that the next
+// passes give it, not all in the one that would copy alone. No barrier after the copy: the
+// next gather into the scratch writes, on each thread, only the indices it has just copied.
+template <class A, class B, class Sync>
+void permute(A* __restrict a, A* __restrict ta, B* __restrict b, B* __restrict tb,
+             const std::uint32_t* __restrict o, std::size_t k0, std::size_t k1, Sync& sync) {
+  if (b != nullptr) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      ta[k] = a[o[k]];
+      tb[k] = b[o[k]];
+    }
+  } else {
+    for (std::size_t k = k0; k < k1; ++k) ta[k] = a[o[k]];
+  }
+  sync();
+  for (std::size_t k = k0; k < k1; ++k) a[k] = ta[k];
+  if (b != nullptr)
+    for (std::size_t k = k0; k < k1; ++k) b[k] = tb[k];
+}
+}  // namespace detail
+
+// Two arrays a barrier: with one, the barriers of the 14 arrays were much of a re-ordering
+// at 5k disks on two vCPUs far apart (paired A/B, with the forces left out when zero: list
+// builds 1.14x faster; bench/RESULTS.md, 2026-12-15). Forces that are zero everywhere stay
+// so under any permutation.
+template <class Sync>
+void Particles::reorder_part(const std::vector<std::uint32_t>& order, double* t0, double* t1,
+                             std::uint32_t* t32, std::uint16_t* t16, bool forces_zero, std::size_t k0,
+                             std::size_t k1, Sync&& sync) {
+  std::vector<double>* arrays[14] = {&x, &y, &vx, &vy, &omega, &radius, &mass, &inv_mass, &inv_inertia};
+  std::size_t na = 9;
+  if (!forces_zero)
+    for (auto* v : {&fx, &fy, &moment}) arrays[na++] = v;
+  if (!fx_ext.empty())
+    for (auto* v : {&fx_ext, &fy_ext}) arrays[na++] = v;
+  const std::uint32_t* o = order.data();
+  for (std::size_t a = 0; a + 1 < na; a += 2)
+    detail::permute(arrays[a]->data(), t0, arrays[a + 1]->data(), t1, o, k0, k1, sync);
+  if (na % 2 == 1) {
+    detail::permute(arrays[na - 1]->data(), t0, material.data(), t16, o, k0, k1, sync);
+    detail::permute<std::uint32_t, std::uint32_t>(id.data(), t32, nullptr, nullptr, o, k0, k1, sync);
+  } else {
+    detail::permute(material.data(), t16, id.data(), t32, o, k0, k1, sync);
+  }
+}
 
 /// Disk mass per unit thickness [kg]: m = rho*pi*r^2 (PFC2D, t = 1 m).
 double disk_mass(double rho, double r);

@@ -296,6 +296,8 @@ class Simulation {
   std::vector<std::vector<std::uint32_t>> scan_;  ///< partners per thread, where the list has no room
   std::vector<std::size_t> scan_off_;             ///< threads + 1: each thread's part of the new list
   std::vector<std::uint8_t> scan_spilled_;        ///< per thread: its part outgrew its room
+  TeamBarrier build_sync_;                        ///< between the parts of a build (rebuild())
+  TeamSignals parts_moved_;                       ///< per thread: its part of the new list moved
   std::vector<std::uint32_t> spare_rows_;  ///< N+1: the previous build's row starts
   std::vector<double> spare_f64_;          ///< an 8-byte per-pair array of the previous build
   WallList wc_;
