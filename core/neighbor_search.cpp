@@ -629,6 +629,8 @@ void Simulation::choose_pair_chunks() {
   std::vector<std::uint32_t> blk_jmax(nblk, 0);
   const std::int64_t nbi = static_cast<std::int64_t>(nblk);
   const std::uint32_t* jj = pairs_.j.data();
+  // On the threads only from 8 x parallel_min pairs: the loop took ~3 µs a build at 5k
+  // disks (11.6k pairs) on one thread, about what a region costs on the 2-vCPU VM.
 #pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= 8 * s_.parallel_min)
   for (std::int64_t b = 0; b < nbi; ++b) {
     std::uint32_t m = 0;
