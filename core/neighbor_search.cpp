@@ -158,14 +158,10 @@ void Simulation::rebuild() {
   resize_reusing(cell_of, n);
   resize_reusing(sorted, n);
   resize_reusing(old_index, n);
+  // Scratch of the re-ordering: the spare, and the previous owners (pairs_.i), idle until
+  // step 3, which reuses them.
   std::vector<std::uint16_t> scratch16;
-  if (reorder) {
-    // Scratch: the spare, and the previous owners (pairs_.i), idle until step 3, which
-    // reuses them; both are usually long enough (~2.3 n pairs in dense packings).
-    if (spare_f64_.size() < 2 * n) spare_f64_.resize(2 * n);
-    if (pairs_.i.size() < n) pairs_.i.resize(n);
-    scratch16.resize(n);  // 2 bytes per particle
-  }
+  if (reorder) Particles::size_reorder_scratch(n, spare_f64_, pairs_.i, scratch16);
   const int nreq = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
   std::vector<double> boxes(8 * static_cast<std::size_t>(nreq));  // per thread: x0, x1, y0, y1, 64 B apart
   double xmin = 0.0, ymin = 0.0, xmax = 0.0, ymax = 0.0;

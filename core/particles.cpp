@@ -74,6 +74,14 @@ void Particles::fix(std::size_t i) {
   inv_inertia[i] = 0.0;
 }
 
+void Particles::size_reorder_scratch(std::size_t n, std::vector<double>& scratch,
+                                     std::vector<std::uint32_t>& scratch32,
+                                     std::vector<std::uint16_t>& scratch16) {
+  if (scratch.size() < 2 * n) scratch.resize(2 * n);
+  if (scratch32.size() < n) scratch32.resize(n);
+  scratch16.resize(n);  // 2 bytes per particle
+}
+
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
   std::vector<double> tmp;
   std::vector<std::uint32_t> tmp32;
@@ -83,11 +91,8 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
 void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                         std::vector<std::uint32_t>& scratch32, bool forces_zero) {
   const std::size_t n = order.size();
-  // Room for two arrays in the scratch; the caller's (the pair list's spare, ~2.3 n long in
-  // dense packings) usually has it.
-  if (scratch.size() < 2 * n) scratch.resize(2 * n);
-  if (scratch32.size() < n) scratch32.resize(n);
-  std::vector<std::uint16_t> tmp16(n);  // 2 bytes per particle
+  std::vector<std::uint16_t> tmp16;
+  size_reorder_scratch(n, scratch, scratch32, tmp16);
 #pragma omp parallel if (n >= 4096)
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());

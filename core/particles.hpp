@@ -38,6 +38,12 @@ struct Particles {
   void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                std::vector<std::uint32_t>& scratch32, bool forces_zero);
 
+  /// Sizes the scratch of a re-ordering of n disks: two arrays of doubles in scratch, one
+  /// of 32 bits in scratch32 (each grown only when short; the callers pass arrays of the
+  /// pair list, ~2.3 n long in dense packings), 16 bits in scratch16.
+  static void size_reorder_scratch(std::size_t n, std::vector<double>& scratch,
+                                   std::vector<std::uint32_t>& scratch32,
+                                   std::vector<std::uint16_t>& scratch16);
   /// Thread t's part of reorder(): the new indices [k0, k1), called by every thread of a
   /// team inside a parallel region, whose parts cover [0, n). sync() is a barrier of the
   /// whole team. Scratch: t0 and t1 (doubles), t32 and t16, n each.
