@@ -39,7 +39,7 @@ struct Particles {
                std::vector<std::uint32_t>& scratch32, bool forces_zero);
 
   /// Sizes the scratch of a re-ordering of n disks: two arrays of doubles in scratch, one
-  /// of 32 bits in scratch32 (each grown only when short; the callers pass arrays of the
+  /// of 32 bits in scratch32 (each grown only when short; rebuild() passes arrays of the
   /// pair list, ~2.3 n long in dense packings), 16 bits in scratch16.
   static void size_reorder_scratch(std::size_t n, std::vector<double>& scratch,
                                    std::vector<std::uint32_t>& scratch32,
