@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <thread>
 
 #include "app/lammps_data.hpp"
 #include "core/simulation.hpp"
@@ -35,6 +36,7 @@ struct BenchOptions {
   double skin = 0.0;
   double theta_deg = 30.0;
   double density = 1570.0;
+  double pause_s = 0.5;
 };
 
 // Resident set now [bytes], from /proc/self/statm.
@@ -123,6 +125,12 @@ int run_bench(const BenchOptions& o) {
   core::Simulation sim(std::move(p), std::move(w), std::move(mats), s);
   const double x_start = max_x(sim.particles());
   sim.prepare();
+  // The scene's memory is new here. On this project's 2-vCPU VMs a team of threads ran 2.3x
+  // slower per step, in most list epochs, for the first 0.02-0.4 s after that, then at full
+  // speed; a wait of 0.5 s before the timed steps removed it, whether sleeping or spinning
+  // (5k disks, 2 threads; LAMMPS on 2 ranks showed no such start: bench/RESULTS.md,
+  // 2026-12-23 night). Untimed, and no step is run: the numbers do not change.
+  if (o.pause_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(o.pause_s));
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(o.steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -152,6 +160,7 @@ int run_bench(const BenchOptions& o) {
       {"seconds_drift", sim.stats().seconds_drift},
       {"seconds_forces", sim.stats().seconds_forces},
       {"team_steps_undone", sim.stats().team_steps_undone},
+      {"pause_seconds", o.pause_s},
       {"pairs_listed", sim.pairs().size()},
       {"contacts_end", sim.contact_count()},
   };
@@ -174,6 +183,11 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "time steps to run")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd->add_option("--pause", o->pause_s,
+                  "seconds to wait, untimed, between setting the scene up and the timed steps "
+                  "(the host's start transient on new memory: see bench/RESULTS.md); 0 = none")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
   cmd->add_option("--skin", o->skin, "Verlet skin [m]; 0 = 0.2 x largest radius")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
