@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -28,6 +29,18 @@ std::string num(double v) {
 }
 
 std::size_t block_count(std::size_t n) { return (n + Simulation::kBlock - 1) / Simulation::kBlock; }
+
+// Asks for the cache lines of the arrays over elements [i0, i1) all at once, to write them
+// (Write) or to read them: ahead of a loop that would otherwise miss on them one after
+// another. For the disks at a team share's boundary, whose lines the other core wrote last
+// (pair_pass(): at 5k disks on 2 threads, vCPUs far apart, thread t's hand-off took 4.9k TSC
+// cycles a step without, 3.0k with; bench/RESULTS.md, 2026-12-23 night). A hint only.
+template <bool Write>
+void prefetch_lines(std::initializer_list<const double*> arrays, std::size_t i0, std::size_t i1) {
+  constexpr std::size_t kLine = 64 / sizeof(double);
+  for (const double* a : arrays)
+    for (std::size_t i = i0 & ~(kLine - 1); i < i1; i += kLine) __builtin_prefetch(a + i, Write ? 1 : 0, 3);
+}
 
 // Calls body(k) for k = 0 .. n-1: on the OpenMP team when `parallel`, else in a plain loop.
 // Not 'omp parallel for if (parallel)': a region entered with a false if-clause still ends
@@ -938,7 +951,10 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
           for (std::int64_t c = sh.c0; c < sh.c1 && !quit; ++c) {
             const bool first = t > 0 && c == sh.c0;
             // Range c1 (thread t + 1's), drifted, and its forces zeroed, by thread t + 1.
-            if (t + 1 < nth && c + 1 == sh.c1) wait(team_drifted_, t + 1, k + 1);
+            if (t + 1 < nth && c + 1 == sh.c1) {
+              wait(team_drifted_, t + 1, k + 1);
+              prefetch_boundary_before(sh.c1);
+            }
             if (!known) known = decide(k, !fits(c, first));  // out of room: wait for it
             if (known && stop) {
               quit = true;
@@ -974,6 +990,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             // that post in 770-910 of 5000 steps: docs/kernel.md, Threads, "Early drift".)
             if (k + 1 < steps) v2_rest = drift_part(range_start(sh.c0 + 1), sh.i1);
             wait(team_handed_, t - 1, k + 1);
+            prefetch_boundary_after(sh.c0);
             handoff(sh.c0, range_start(sh.c0 + 1), keep);
             particle_range<L, Rolling, E, Integrate>(range_start(sh.c0), range_start(sh.c0 + 1),
                                                      slots + sh.c0);
@@ -1093,6 +1110,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
           if (t > 0 && c == sh.c0) {
             chunk(c, range_start(c + 1), keep_of(t));
           } else {
+            if (t + 1 < nth && c + 1 == sh.c1) prefetch_boundary_before(sh.c1);
             chunk(c, 0, nullptr);
             finish(c);
           }
@@ -1102,6 +1120,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
           const double w0 = omp_get_wtime();
           handoff_signals_.wait(t - 1);
           idle += omp_get_wtime() - w0;
+          prefetch_boundary_after(sh.c0);
           handoff(sh.c0, range_start(sh.c0 + 1), keep_of(t));
           finish(sh.c0);
         }
@@ -1169,6 +1188,24 @@ Simulation::TeamShare Simulation::team_share(int t, int nt) const {
   s.i0 = range_start(s.c0);
   s.i1 = range_start(s.c1);
   return s;
+}
+
+// The lines of range c (the first of a team share) that the thread before reads and adds to
+// in its last chunk, once the range's owner has drifted it: its state to read, its forces to
+// add to (prefetch_lines()).
+void Simulation::prefetch_boundary_before(std::int64_t c) const {
+  const std::size_t i0 = range_start(c), i1 = range_start(c + 1);
+  prefetch_lines<false>({p_.x.data(), p_.y.data(), p_.vx.data(), p_.vy.data(), p_.omega.data()}, i0, i1);
+  prefetch_lines<true>({p_.fx.data(), p_.fy.data(), p_.moment.data()}, i0, i1);
+}
+
+// The same range's lines for its owner, after the thread before has signalled: the forces it
+// adds to, and the state that the second half kick and the next drift write.
+void Simulation::prefetch_boundary_after(std::int64_t c) const {
+  const std::size_t i0 = range_start(c), i1 = range_start(c + 1);
+  prefetch_lines<true>({p_.fx.data(), p_.fy.data(), p_.moment.data(), p_.vx.data(), p_.vy.data(),
+                        p_.omega.data(), p_.x.data(), p_.y.data()},
+                       i0, i1);
 }
 
 // The first chunk of each thread's share, for a team of nt: in proportion to the threads'

@@ -242,6 +242,10 @@ class Simulation {
   [[nodiscard]] TeamShare team_share(int t, int nt) const;
   void learn_team_speeds(int nt);
   void plan_team_shares(int nt);
+  /// Cache-line hints for range c at a share boundary: for the thread before it, ahead of its
+  /// last chunk, and for the range's owner, after the signal (pair_pass()).
+  void prefetch_boundary_before(std::int64_t c) const;
+  void prefetch_boundary_after(std::int64_t c) const;
   /// Sums of one disk's wall contacts (wall_contacts()).
   struct WallTally {
     double fx = 0.0, fy = 0.0, mz = 0.0;  ///< force [N] and moment [N m] on the disk
