@@ -535,6 +535,27 @@ void Simulation::rebuild() {
   if (wg_nx_ > 0) {
     const Grid wg{wg_x0_, wg_y0_, wg_h_, wg_nx_, wg_ny_};
     wall_parts_.resize(static_cast<std::size_t>(nthreads));
+    // The loop reads through locals, not through the members, which a push below may change
+    // as far as the compiler knows, so it loaded them again at every disk. At 5k disks on 2
+    // threads, vCPUs far apart, it then took 51k and 42-45k TSC cycles a build on the two
+    // threads (55-58k on one), against 28-32k with locals (bench/RESULTS.md, 2026-12-23
+    // night). Likely those loads met the lines of the new list's vector fields, which thread
+    // 0 writes as it pushes; without counters, not verified.
+    const double* __restrict px = p_.x.data();
+    const double* __restrict py = p_.y.data();
+    const double* __restrict pr = p_.radius.data();
+    const std::uint32_t* __restrict gs = wg_start_.data();
+    const std::int32_t* __restrict gseg = wg_seg_.data();
+    const double* __restrict wvx = w_.vx.data();
+    const double* __restrict wvy = w_.vy.data();
+    const std::uint32_t* __restrict oldi = old_index.data();
+    const std::uint32_t* __restrict ws = had_walls ? wc_.start.data() : nullptr;
+    const std::int32_t* __restrict wf = wc_.feature.data();
+    const double* __restrict wht = wc_.hist_t.data();
+    const double* __restrict whr = wc_.hist_r.data();
+    const std::uint8_t* __restrict wtc = wc_.touching.data();
+    std::uint32_t* __restrict st = wnext.start.data();
+    const bool rolling = rolling_;
 #pragma omp parallel num_threads(nthreads)
     {
       const int t = omp_get_thread_num();
@@ -545,16 +566,16 @@ void Simulation::rebuild() {
       if (t > 0) out.clear_candidates();
       std::vector<std::int32_t> feats;
       for (std::size_t i = i0; i < i1; ++i) {
-        const double xi = p_.x[i], yi = p_.y[i];
-        const double reach = p_.radius[i] + skin_;
+        const double xi = px[i], yi = py[i];
+        const double reach = pr[i] + skin;
         feats.clear();
         const double fx = (xi - wg.x0) / wg.h, fy = (yi - wg.y0) / wg.h;
         if (fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(wg.nx) && fy < static_cast<double>(wg.ny)) {
           const std::size_t c = static_cast<std::size_t>(wg.cy(yi) * wg.nx + wg.cx(xi));
-          for (std::uint32_t s = wg_start_[c]; s < wg_start_[c + 1]; ++s) {
-            const std::int32_t k = wg_seg_[s];
-            const double ax = w_.vx[k], ay = w_.vy[k];
-            const double ex = w_.vx[k + 1] - ax, ey = w_.vy[k + 1] - ay;
+          for (std::uint32_t s = gs[c]; s < gs[c + 1]; ++s) {
+            const std::int32_t k = gseg[s];
+            const double ax = wvx[k], ay = wvy[k];
+            const double ex = wvx[k + 1] - ax, ey = wvy[k + 1] - ay;
             const double t01 = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
             const double dx = ax + t01 * ex - xi, dy = ay + t01 * ey - yi;
             if (dx * dx + dy * dy >= reach * reach) continue;
@@ -565,22 +586,22 @@ void Simulation::rebuild() {
         }
         std::sort(feats.begin(), feats.end());
         feats.erase(std::unique(feats.begin(), feats.end()), feats.end());
-        wnext.start[i + 1] = static_cast<std::uint32_t>(feats.size());
-        const std::uint32_t o = old_index[i];
+        st[i + 1] = static_cast<std::uint32_t>(feats.size());
+        const std::uint32_t o = oldi[i];
         for (const std::int32_t f : feats) {
           double ht = 0.0, hr = 0.0;
           std::uint8_t touching = 0;
-          if (had_walls)
-            for (std::uint32_t q = wc_.start[o]; q < wc_.start[o + 1]; ++q)
-              if (wc_.feature[q] == f) {
-                ht = wc_.hist_t[q];
-                if (rolling_) hr = wc_.hist_r[q];
-                touching = wc_.touching[q];
+          if (ws != nullptr)
+            for (std::uint32_t q = ws[o]; q < ws[o + 1]; ++q)
+              if (wf[q] == f) {
+                ht = wht[q];
+                if (rolling) hr = whr[q];
+                touching = wtc[q];
                 break;
               }
           out.feature.push_back(f);
           out.hist_t.push_back(ht);
-          if (rolling_) out.hist_r.push_back(hr);
+          if (rolling) out.hist_r.push_back(hr);
           out.touching.push_back(touching);
         }
       }
