@@ -537,8 +537,8 @@ void Simulation::rebuild() {
     wall_parts_.resize(static_cast<std::size_t>(nthreads));
     // The loop reads through locals, not through the members, which a push below may change
     // as far as the compiler knows, so it loaded them again at every disk. At 5k disks on 2
-    // threads, vCPUs far apart, it then took 51k and 42-45k TSC cycles a build on the two
-    // threads (55-58k on one), against 28-32k with locals (bench/RESULTS.md, 2026-12-23
+    // threads, vCPUs far apart, it then took 50-54k and 43-47k TSC cycles a build on the two
+    // threads (54-59k on one), against 28-32k with locals (bench/RESULTS.md, 2026-12-23
     // night). Likely those loads met the lines of the new list's vector fields, which thread
     // 0 writes as it pushes; without counters, not verified.
     const double* __restrict px = p_.x.data();
