@@ -637,8 +637,11 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
 
   const bool attract_on = attract_;
   // Pairs [q0, q1) into o*: contact, then attraction; energies into block b's sums.
+  // With eblk (the skewed steps, E), the block energies go to that step's slice: dashpot,
+  // friction and rolling, nb blocks each.
+  const std::size_t nbs = static_cast<std::size_t>(nb);
   auto compute = [&, attract_on](std::int64_t b, std::size_t q0, std::size_t q1, double* ofx,
-                                 double* ofy, double* omi, double* omj) {
+                                 double* ofy, double* omi, double* omj, double* eblk) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     if (nm == 1) {
       block(q0, q1, [&pp0](std::uint16_t, std::uint16_t) -> const PairParams& { return pp0; },
@@ -666,9 +669,18 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
     if constexpr (E) {
       // Stores, not sums: sum_blocks() left the slots at 0, on one thread; on a team, a load
       // here would wait for the line from that core (as in particle_range()).
-      blk_dashpot_[b] = e_dash;
-      blk_friction_[b] = e_fric;
-      blk_rolling_[b] = e_roll;
+      if (eblk != nullptr) {
+        const auto ub = static_cast<std::size_t>(b);
+        eblk[ub] = e_dash;
+        eblk[nbs + ub] = e_fric;
+        eblk[2 * nbs + ub] = e_roll;
+      } else {
+        blk_dashpot_[b] = e_dash;
+        blk_friction_[b] = e_fric;
+        blk_rolling_[b] = e_roll;
+      }
+    } else {
+      (void)eblk;
     }
   };
 
@@ -743,14 +755,14 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
   };
   // Chunk c: its pairs' forces, added to their disks from lo on. With lo > 0 the outputs are
   // kept (in keep without sleeping), for handoff() to add the rest.
-  auto chunk = [&](std::int64_t c, std::size_t lo, double* keep) {
+  auto chunk = [&](std::int64_t c, std::size_t lo, double* keep, double* eblk = nullptr) {
     alignas(64) double stack[4 * kBlock];
     const std::int64_t b1 = std::min(nb, (c + 1) * cb);
     for (std::int64_t b = c * cb; b < b1; ++b) {
       const std::size_t q0 = static_cast<std::size_t>(b) * kBlock;
       const std::size_t q1 = std::min(np, q0 + kBlock);
       const Out o = outputs(b, c, keep, stack);
-      if (skip == nullptr || !skip[b]) compute(b, q0, q1, o.fx, o.fy, o.mi, o.mj);
+      if (skip == nullptr || !skip[b]) compute(b, q0, q1, o.fx, o.fy, o.mi, o.mj, eblk);
       scatter(q0, q1, o.fx, o.fy, o.mi, o.mj, lo, n);
     }
   };
@@ -786,11 +798,11 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if (run != nullptr) run->steps = 1;
     }
   }
-  if constexpr (Drift && !E) {
+  if constexpr (Drift) {
     if (team && !walls_move()) {
       // Skewed steps: the region of the lock step below without its barrier per step, where
-      // no step needs the sums of the one before (no energies; walls at rest, so no wall
-      // moves between steps). Thread t waits only for what it reads: thread t + 1's drift
+      // no step needs the sums of the one before (walls at rest, so no wall moves between
+      // steps; energies feed nothing back, and are added in step order, below). Thread t waits only for what it reads: thread t + 1's drift
       // before its last chunk (which reads range c1 and adds forces to it), thread t - 1's
       // signal before range c0. So one thread's slow step need not hold up the other at once
       // (the step times of two threads scatter by ~10 % on this project's machines:
@@ -810,7 +822,23 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       // run 31); at 20k, the same within 1 %.
       plan_team_shares(nt);
       handoff_buf_.resize(static_cast<std::size_t>(nt) * 4 * keep_stride);
-      range_sums_.resize(2 * static_cast<std::size_t>(nchunk) * range_stride());  // by step parity
+      // The sums of each range, and with E each pair block's energies, by step modulo
+      // kSlices. With E, thread 0 adds them in step order, at the start of its steps, for
+      // the steps every thread has finished (posted its next drift), and posts the count
+      // (team_summed_); a thread starts writing step k's slice only once step k - kSlices
+      // is added. On 2 threads that wait is never long: at the start of step k thread 0 can
+      // add step k - 2 (its last chunk of step k - 1 waited for thread 1's drift to step
+      // k - 1), while thread 1 needs step k - 3 added to start step k. The rest at the
+      // region's end. So the energies are added as on one thread, bit for bit.
+      constexpr std::uint64_t kSlices = 3;
+      range_sums_.resize(kSlices * static_cast<std::size_t>(nchunk) * range_stride());
+      if constexpr (E) skew_blk_.resize(kSlices * 3 * nbs);
+      std::uint64_t summed = 0;  // steps whose sums are added (thread 0)
+      team_summed_.reset(1);
+      auto add_step = [&](std::uint64_t m) {
+        const auto r0 = static_cast<std::int64_t>(m % kSlices) * nchunk;
+        particle_pass_end<E>(nchunk, r0, E ? skew_blk_.data() + (m % kSlices) * 3 * nbs : nullptr, nbs);
+      };
       // Room for the copies: a fixed amount per thread (StepUndo), whatever the size of
       // the scene; a thread that has filled it waits for the test.
       const auto snt = static_cast<std::size_t>(nt);
@@ -943,7 +971,23 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         std::uint64_t k = 0;
         bool quit = false;
         for (;;) {  // step k, at the positions of drift k
-          const std::int64_t slots = static_cast<std::int64_t>(k & 1) * nchunk;  // range_sums_ half
+          const std::int64_t slots = static_cast<std::int64_t>(k % kSlices) * nchunk;  // range_sums_ slice
+          double* const eblk = E ? skew_blk_.data() + (k % kSlices) * 3 * nbs : nullptr;
+          if constexpr (E) {
+            if (t == 0) {
+              // Steps finished by every thread, in order; step k - kSlices at least.
+              for (; summed < k; ++summed) {
+                bool all = true;
+                for (int u = 1; u < nth && all; ++u) all = team_drifted_.reached(u, summed + 2);
+                if (!all && summed + kSlices > k) break;
+                for (int u = 1; u < nth; ++u) wait(team_drifted_, u, summed + 2);
+                add_step(summed);
+              }
+              team_summed_.post(0, summed);
+            } else if (k >= kSlices) {
+              wait(team_summed_, 0, k - kSlices + 1);
+            }
+          }
           saved_c = sh.c0;
           saved_r = r_first;
           bool known = decide(k, false);
@@ -962,10 +1006,10 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             }
             if (!known) save_chunk(c);
             if (first) {
-              chunk(c, range_start(c + 1), keep);
+              chunk(c, range_start(c + 1), keep, eblk);
               continue;
             }
-            chunk(c, 0, nullptr);
+            chunk(c, 0, nullptr, eblk);
             if (!known) save_range(c);
             particle_range<L, Rolling, E, Integrate>(range_start(c), range_start(c + 1), slots + c);
           }
@@ -1020,7 +1064,11 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         run->drift_seconds = s_.time_phases ? drift_t0 : 0.0;
       }
       learn_team_speeds(team_size);
-      if (complete > 0) particle_pass_end<E>(nchunk, static_cast<std::int64_t>((complete - 1) & 1) * nchunk);
+      if constexpr (E) {
+        for (; summed < complete; ++summed) add_step(summed);
+      } else if (complete > 0) {
+        add_step(complete - 1);  // the wall forces of the last step
+      }
       forces_zeroed_ = !go;
       return go;
     }
@@ -1512,7 +1560,7 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
 
 // Sums the nr ranges of the particle pass in order: wall forces and dissipated energies.
 template <bool E>
-void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0) {
+void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0, const double* eblk, std::size_t nbs) {
   const int npoly = w_.polyline_count();
   const std::size_t stride = range_stride();
   auto total = [&](std::size_t k) {
@@ -1526,9 +1574,16 @@ void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0) {
   }
   if constexpr (E) {
     // The pair pass's sums per pair block, then the particle pass's per range.
-    dissipated_.dissipated_dashpot += sum_blocks(blk_dashpot_) + total(0);
-    dissipated_.dissipated_friction += sum_blocks(blk_friction_) + total(1);
-    dissipated_.dissipated_rolling += sum_blocks(blk_rolling_) + total(2);
+    // (From a slice of the skewed steps, eblk: nbs blocks of each; the same sums, the
+    // members' zeros past the list's blocks adding nothing.)
+    auto slice = [&](std::size_t k) {
+      double v = 0.0;
+      for (std::size_t b = 0; b < nbs; ++b) v += eblk[k * nbs + b];
+      return v;
+    };
+    dissipated_.dissipated_dashpot += (eblk ? slice(0) : sum_blocks(blk_dashpot_)) + total(0);
+    dissipated_.dissipated_friction += (eblk ? slice(1) : sum_blocks(blk_friction_)) + total(1);
+    dissipated_.dissipated_rolling += (eblk ? slice(2) : sum_blocks(blk_rolling_)) + total(2);
     dissipated_.dissipated_local_damping += total(3);
     dissipated_.work_walls += total(4);
     dissipated_.work_external += total(5);

@@ -209,7 +209,8 @@ class Simulation {
   void particle_range(std::size_t i0, std::size_t i1, std::int64_t r);
   /// Sums ranges [r0, r0 + nr) of range_sums_ into the wall forces (and energies with E).
   template <bool E>
-  void particle_pass_end(std::int64_t nr, std::int64_t r0 = 0);
+  void particle_pass_end(std::int64_t nr, std::int64_t r0 = 0, const double* eblk = nullptr,
+                         std::size_t nbs = 0);
   /// Per range of the particle pass: 6 energies [J], then wall reactions x, y per polyline [N].
   static constexpr std::size_t kRangeEnergies = 6;
   [[nodiscard]] std::size_t range_stride() const {
@@ -336,6 +337,7 @@ class Simulation {
   // Dissipated energy accumulated per block of particles, summed in a fixed order so that
   // the totals do not depend on the thread count.
   std::vector<double> blk_dashpot_, blk_friction_, blk_rolling_;  ///< pair pass, per pair block
+  std::vector<double> skew_blk_;  ///< the same, by step modulo 3, in the skewed steps (pair_pass())
   // drift()'s blocks of disks, shared out with stealing (team_queue.hpp).
   TeamQueue team_drift_;
   // The team pair pass (pair_pass()): the outputs of each thread's first chunk, kept until
@@ -348,6 +350,7 @@ class Simulation {
   // drifts, with the largest squared speed of each [m^2/s^2]) and the last chunk's forces
   // added (a count of steps); and the state a step changes, copied while it may be undone.
   TeamStamps team_drifted_, team_handed_;
+  TeamStamps team_summed_;  ///< thread 0's count of steps whose sums are added (energy on)
   struct StepUndo {
     std::vector<double> ht, hr;        ///< kPairs a thread: pair history
     std::vector<double> vx, vy, w;     ///< kDisks a thread: velocities before the second half kick

@@ -285,6 +285,62 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
               static_cast<unsigned long long>(c.undone), static_cast<unsigned long long>(d.undone));
 }
 
+// The skewed steps with the energy bookkeeping on: each step's sums (the pair blocks' and the
+// ranges' dissipation, the wall work) are kept by step modulo 3 and added in step order, so
+// the energies, like the motion, must be those of one thread bit for bit, steps undone or
+// not. A step undone exists only in the skewed steps: seeing one shows they ran.
+TEST(Determinism, SkewedTeamStepsWithEnergiesGiveTheSameNumbersOnAnyThreadCount) {
+  struct Out {
+    std::vector<double> s;  // x, y, vx, vy, omega by id, then the energies
+    std::uint64_t rebuilds = 0, undone = 0;
+  };
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+    mat.rr_fric = 0.05;
+    mat.kroll = 1e7;
+    const Particles p = dense_block(false);
+    const Walls w = dense_floor();
+    Settings s;
+    s.dt = 2e-4;
+    s.law = ContactLaw::Hooke;
+    s.parallel_min = 0;
+    s.max_initial_overlap = 0.05;
+    s.track_energy = true;
+    s.local_damping = 0.05;  // a range energy too
+    Simulation sim(p, w, table_of(mat), s);
+    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+    sim.run(1500);
+    Out o;
+    o.s = state_by_id(sim.particles());
+    const Energy e = sim.energy();
+    for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
+                     e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
+      o.s.push_back(v);
+    o.rebuilds = sim.stats().rebuilds;
+    o.undone = sim.stats().team_steps_undone;
+    omp_set_num_threads(omp_get_num_procs());
+    return o;
+  };
+  // 3 and 4 threads on this project's 2-core machines: preempted threads fall behind, and
+  // thread 0 waits to add a step until every thread has finished it.
+  const Out a = run(1), c = run(3), d = run(4);
+  EXPECT_GE(a.rebuilds, 10u);
+  EXPECT_GT(a.s[a.s.size() - 8], 0.0);  // the dashpots dissipated something
+  EXPECT_GT(a.s[a.s.size() - 7], 0.0);  // and friction
+  EXPECT_EQ(a.rebuilds, c.rebuilds);
+  EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
+  EXPECT_EQ(a.rebuilds, d.rebuilds);
+  EXPECT_EQ(a.s, d.s) << "4 threads differ from 1";
+  Out b;
+  for (int attempt = 0; attempt < 3 && b.undone == 0; ++attempt) {
+    b = run(2);
+    EXPECT_EQ(a.rebuilds, b.rebuilds);
+    EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
+  }
+  EXPECT_GT(b.undone, 0u) << "no step was undone: the skewed steps did not run, or not ahead";
+}
+
 // The list build scans in place: each thread into its part of the new list, with room for
 // its rows' count in the previous list and a little more. A lattice that contracts towards
 // its centre multiplies its pairs from build to build, so the parts outgrow that room and
