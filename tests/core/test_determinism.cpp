@@ -233,113 +233,91 @@ TEST(Determinism, AttractionAndPoreWaterDoNotDependOnThreadCount) {
 // (Simulation::pair_pass<.., Drift>). The dense block of run_dense(), with rolling
 // resistance (pair and wall rolling history to undo) and disks against the floor (wall
 // history), over many rebuilds: positions and velocities bit for bit those of one thread.
-TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) {
-  struct Out {
-    std::vector<double> s;  // x, y, vx, vy, omega by id
-    std::uint64_t rebuilds = 0, undone = 0;
-  };
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
-    Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
-    mat.rr_fric = 0.05;
-    mat.kroll = 1e7;
-    const Particles p = dense_block(false);
-    const Walls w = dense_floor();
-    Settings s;
-    s.dt = 2e-4;
-    s.law = ContactLaw::Hooke;
-    s.parallel_min = 0;
-    s.max_initial_overlap = 0.05;
-    s.track_energy = false;
-    Simulation sim(p, w, table_of(mat), s);
-    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
-    sim.run(1500);
-    Out o;
+namespace {
+
+// The skewed steps' scene: a dense block with rolling resistance on a floor, gravity tilted
+// 30 degrees, 1500 steps on `threads` threads, every pass on the team; read(sim) after.
+template <class Read>
+void run_skewed_scene(int threads, bool energy, Read&& read) {
+  omp_set_num_threads(threads);
+  Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+  mat.rr_fric = 0.05;
+  mat.kroll = 1e7;
+  Settings s;
+  s.dt = 2e-4;
+  s.law = ContactLaw::Hooke;
+  s.parallel_min = 0;
+  s.max_initial_overlap = 0.05;
+  s.track_energy = energy;
+  if (energy) s.local_damping = 0.05;  // a range energy too
+  Simulation sim(dense_block(false), dense_floor(), table_of(mat), s);
+  sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+  sim.run(1500);
+  read(sim);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+struct SkewedOut {
+  std::vector<double> s;  // x, y, vx, vy, omega by id; with energy, then the energies
+  std::uint64_t rebuilds = 0, undone = 0;
+};
+SkewedOut run_skewed(int threads, bool energy) {
+  SkewedOut o;
+  run_skewed_scene(threads, energy, [&](const Simulation& sim) {
     o.s = state_by_id(sim.particles());
+    if (energy) {
+      const Energy e = sim.energy();
+      for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
+                       e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
+        o.s.push_back(v);
+    }
     o.rebuilds = sim.stats().rebuilds;
     o.undone = sim.stats().team_steps_undone;
-    omp_set_num_threads(omp_get_num_procs());
-    return o;
-  };
-  // 3 and 4 threads on this project's 2-core machines: preempted threads fall behind, and
-  // the others wait for them, or run ahead, at every share boundary.
-  const Out a = run(1), c = run(3), d = run(4);
+  });
+  return o;
+}
+
+// 1, 3 and 4 threads, then 2 until a step is undone: the same bits. 3 and 4 threads on this
+// project's 2-core machines: preempted threads fall behind, and the others wait for them,
+// or run ahead, at every share boundary (and, with energy, thread 0 waits to add a step
+// until every thread has finished it).
+void check_skewed_steps(bool energy) {
+  const SkewedOut a = run_skewed(1, energy), c = run_skewed(3, energy), d = run_skewed(4, energy);
   EXPECT_GE(a.rebuilds, 10u);  // undoing happens at rebuilds: enough of them
   EXPECT_EQ(a.undone, 0u);     // one thread never runs ahead
+  if (energy) {
+    EXPECT_GT(a.s[a.s.size() - 8], 0.0);  // the dashpots dissipated something
+    EXPECT_GT(a.s[a.s.size() - 7], 0.0);  // and friction
+  }
   EXPECT_EQ(a.rebuilds, c.rebuilds);
   EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
   EXPECT_EQ(a.rebuilds, d.rebuilds);
   EXPECT_EQ(a.s, d.s) << "4 threads differ from 1";
   // Whether a step is undone depends on the timing: thread 0 runs ahead when thread 1 is
   // slower. That happened at 15 and 17 of the 26 rebuilds in two runs; up to 3 runs
-  // must show it at least once, so that the undoing is tested.
-  Out b;
+  // must show it at least once, so that the undoing is tested. A step undone exists only
+  // in the skewed steps: seeing one also shows they ran.
+  SkewedOut b;
   for (int attempt = 0; attempt < 3 && b.undone == 0; ++attempt) {
-    b = run(2);
+    b = run_skewed(2, energy);
     EXPECT_EQ(a.rebuilds, b.rebuilds);
     EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
   }
   EXPECT_GT(b.undone, 0u) << "no step was undone: the test did not test the undoing";
-  std::printf("[ measured ] %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3, %llu on 4\n",
-              static_cast<unsigned long long>(a.rebuilds), static_cast<unsigned long long>(b.undone),
-              static_cast<unsigned long long>(c.undone), static_cast<unsigned long long>(d.undone));
+  std::printf("[ measured ] energy %d: %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3, %llu on 4\n",
+              energy ? 1 : 0, static_cast<unsigned long long>(a.rebuilds),
+              static_cast<unsigned long long>(b.undone), static_cast<unsigned long long>(c.undone),
+              static_cast<unsigned long long>(d.undone));
 }
 
-// The skewed steps with the energy bookkeeping on: each step's sums (the pair blocks' and the
-// ranges' dissipation, the wall work) are kept by step modulo 3 and added in step order, so
-// the energies, like the motion, must be those of one thread bit for bit, steps undone or
-// not. A step undone exists only in the skewed steps: seeing one shows they ran.
-TEST(Determinism, SkewedTeamStepsWithEnergiesGiveTheSameNumbersOnAnyThreadCount) {
-  struct Out {
-    std::vector<double> s;  // x, y, vx, vy, omega by id, then the energies
-    std::uint64_t rebuilds = 0, undone = 0;
-  };
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
-    Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
-    mat.rr_fric = 0.05;
-    mat.kroll = 1e7;
-    const Particles p = dense_block(false);
-    const Walls w = dense_floor();
-    Settings s;
-    s.dt = 2e-4;
-    s.law = ContactLaw::Hooke;
-    s.parallel_min = 0;
-    s.max_initial_overlap = 0.05;
-    s.track_energy = true;
-    s.local_damping = 0.05;  // a range energy too
-    Simulation sim(p, w, table_of(mat), s);
-    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
-    sim.run(1500);
-    Out o;
-    o.s = state_by_id(sim.particles());
-    const Energy e = sim.energy();
-    for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
-                     e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
-      o.s.push_back(v);
-    o.rebuilds = sim.stats().rebuilds;
-    o.undone = sim.stats().team_steps_undone;
-    omp_set_num_threads(omp_get_num_procs());
-    return o;
-  };
-  // 3 and 4 threads on this project's 2-core machines: preempted threads fall behind, and
-  // thread 0 waits to add a step until every thread has finished it.
-  const Out a = run(1), c = run(3), d = run(4);
-  EXPECT_GE(a.rebuilds, 10u);
-  EXPECT_GT(a.s[a.s.size() - 8], 0.0);  // the dashpots dissipated something
-  EXPECT_GT(a.s[a.s.size() - 7], 0.0);  // and friction
-  EXPECT_EQ(a.rebuilds, c.rebuilds);
-  EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
-  EXPECT_EQ(a.rebuilds, d.rebuilds);
-  EXPECT_EQ(a.s, d.s) << "4 threads differ from 1";
-  Out b;
-  for (int attempt = 0; attempt < 3 && b.undone == 0; ++attempt) {
-    b = run(2);
-    EXPECT_EQ(a.rebuilds, b.rebuilds);
-    EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
-  }
-  EXPECT_GT(b.undone, 0u) << "no step was undone: the skewed steps did not run, or not ahead";
-}
+}  // namespace
+
+TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) { check_skewed_steps(false); }
+
+// With the energy bookkeeping on, each step's sums (the pair blocks' and the ranges'
+// dissipation, the wall work) are kept by step modulo 3 and added in step order: the
+// energies, like the motion, must be those of one thread bit for bit, steps undone or not.
+TEST(Determinism, SkewedTeamStepsWithEnergiesGiveTheSameNumbersOnAnyThreadCount) { check_skewed_steps(true); }
 
 // The list build scans in place: each thread into its part of the new list, with room for
 // its rows' count in the previous list and a little more. A lattice that contracts towards
