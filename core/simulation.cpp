@@ -58,9 +58,15 @@ inline void for_each_index(std::int64_t n, bool parallel, F&& body) {
   }
 }
 
-double sum_blocks(std::vector<double>& blk) {
+// Sum of v[0 .. n), in that order (per-block partial sums: a fixed order on any thread count).
+double sum_in_order(const double* v, std::size_t n) {
   double s = 0.0;
-  for (double v : blk) s += v;
+  for (std::size_t k = 0; k < n; ++k) s += v[k];
+  return s;
+}
+
+double sum_blocks(std::vector<double>& blk) {
+  const double s = sum_in_order(blk.data(), blk.size());
   std::fill(blk.begin(), blk.end(), 0.0);
   return s;
 }
@@ -802,8 +808,8 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
     if (team && !walls_move()) {
       // Skewed steps: the region of the lock step below without its barrier per step, where
       // no step needs the sums of the one before (walls at rest, so no wall moves between
-      // steps; energies feed nothing back, and are added in step order, below). Thread t waits only for what it reads: thread t + 1's drift
-      // before its last chunk (which reads range c1 and adds forces to it), thread t - 1's
+      // steps; energies feed nothing back, and are added in step order, below). Thread t
+      // waits only for what it reads: thread t + 1's drift before its last chunk (which reads range c1 and adds forces to it), thread t - 1's
       // signal before range c0. So one thread's slow step need not hold up the other at once
       // (the step times of two threads scatter by ~10 % on this project's machines:
       // bench/RESULTS.md, run 25), but the slack is short: thread t + 1 cannot end step k
@@ -1576,11 +1582,7 @@ void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0, const doubl
     // The pair pass's sums per pair block, then the particle pass's per range.
     // (From a slice of the skewed steps, eblk: nbs blocks of each; the same sums, the
     // members' zeros past the list's blocks adding nothing.)
-    auto slice = [&](std::size_t k) {
-      double v = 0.0;
-      for (std::size_t b = 0; b < nbs; ++b) v += eblk[k * nbs + b];
-      return v;
-    };
+    auto slice = [&](std::size_t k) { return sum_in_order(eblk + k * nbs, nbs); };
     dissipated_.dissipated_dashpot += (eblk ? slice(0) : sum_blocks(blk_dashpot_)) + total(0);
     dissipated_.dissipated_friction += (eblk ? slice(1) : sum_blocks(blk_friction_)) + total(1);
     dissipated_.dissipated_rolling += (eblk ? slice(2) : sum_blocks(blk_rolling_)) + total(2);
