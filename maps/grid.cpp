@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "maps/error.hpp"
+#include "profiles/crs_name.hpp"
 
 namespace runout::maps {
 
@@ -48,10 +49,7 @@ Grid grid_of_raster(const std::filesystem::path& raster, double cell_size_m) {
   srs->exportToWkt(&wkt);
   g.crs_wkt = wkt ? wkt : "";
   CPLFree(wkt);
-  const char* auth = srs->GetAuthorityName(nullptr);
-  const char* code = srs->GetAuthorityCode(nullptr);
-  g.crs_name = auth && code ? std::string(auth) + ":" + code
-                            : std::string(srs->GetName() ? srs->GetName() : "unnamed CRS");
+  g.crs_name = profiles::crs_name(*srs);
   if (cell_size_m > 0.0) {
     const double w = g.nx * g.dx_m, h = g.ny * g.dy_m;
     g.nx = std::max(1, static_cast<int>(std::lround(w / cell_size_m)));

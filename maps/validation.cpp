@@ -16,6 +16,7 @@
 
 #include "app/io/atomic_file.hpp"
 #include "maps/validation_plots.hpp"
+#include "profiles/crs_name.hpp"
 
 namespace runout::maps {
 
@@ -142,13 +143,7 @@ std::string num(double v) {
   return buf;
 }
 
-std::string crs_name(const OGRSpatialReference& s) {
-  const char* auth = s.GetAuthorityName(nullptr);
-  const char* code = s.GetAuthorityCode(nullptr);
-  if (auth && code) return std::string(auth) + ":" + code;
-  const char* name = s.GetName();
-  return name ? name : "unnamed CRS";
-}
+using profiles::crs_name;
 
 struct Raster {
   std::string path;

@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 
+#include "profiles/crs_name.hpp"
+
 namespace runout::profiles {
 
 namespace {
@@ -43,14 +45,6 @@ CtPtr transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
   CtPtr ct(OGRCreateCoordinateTransformation(&from, &to));
   if (!ct) throw ProfileError(what + ": no coordinate transformation between the CRSs");
   return ct;
-}
-
-std::string crs_name(const OGRSpatialReference& s) {
-  const char* auth = s.GetAuthorityName(nullptr);
-  const char* code = s.GetAuthorityCode(nullptr);
-  if (auth && code) return std::string(auth) + ":" + code;
-  const char* name = s.GetName();
-  return name ? name : "unnamed CRS";
 }
 
 // The raster band with its geotransform, read as doubles over a pixel window on demand.

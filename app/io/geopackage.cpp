@@ -12,6 +12,7 @@
 #include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
 #include "app/io/gdal_errors.hpp"
+#include "profiles/crs_name.hpp"
 
 namespace runout::io {
 
@@ -115,13 +116,7 @@ struct CtDeleter {
   }
 };
 
-std::string crs_name(const OGRSpatialReference& s) {
-  const char* auth = s.GetAuthorityName(nullptr);
-  const char* code = s.GetAuthorityCode(nullptr);
-  if (auth && code) return std::string(auth) + ":" + code;
-  const char* name = s.GetName();
-  return name ? name : "unnamed CRS";
-}
+using profiles::crs_name;
 
 }  // namespace
 
