@@ -16,25 +16,15 @@
 
 #include "app/io/slope_data.hpp"
 #include "profiles/slope.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace runout_io_test {
 
 namespace fs = std::filesystem;
 
-class IoTest : public ::testing::Test {
+class IoTest : public runout_test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("runout_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  [[nodiscard]] fs::path path(const std::string& name) const { return dir_ / name; }
+  IoTest() : ScratchDirTest("io") {}
 
   // Files in the scratch folder (to check that no temporary is left behind).
   [[nodiscard]] std::vector<std::string> files() const {
@@ -43,8 +33,6 @@ class IoTest : public ::testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-
-  fs::path dir_;
 };
 
 // A 60 m profile: 30 deg over x = 0-30 m, 10 deg over 30-60 m; 2 m of soil over 5-55 m,

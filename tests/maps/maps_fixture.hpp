@@ -16,26 +16,15 @@
 #include <vector>
 
 #include "maps/envelopes.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace runout_maps_test {
 
 namespace fs = std::filesystem;
 
-class MapStepTest : public ::testing::Test {
+class MapStepTest : public runout_test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("runout_maps_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  [[nodiscard]] fs::path path(const std::string& name) const { return dir_ / name; }
-  fs::path dir_;
+  MapStepTest() : ScratchDirTest("maps") {}
 };
 
 /// An envelope at `stations` whose fields are functions of the station.

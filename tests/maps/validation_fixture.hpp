@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "tests/support/scratch_dir.hpp"
 #include "tests/support/synthetic_raster.hpp"
 
 namespace runout_maps_test {
@@ -32,23 +33,17 @@ constexpr int kN = 10;
 inline double cx(int col) { return kX0 + (col + 0.5) * kCell; }
 inline double cy(int row) { return kY0 - (row + 0.5) * kCell; }
 
-class MapsTest : public ::testing::Test {
- public:
+class MapsTest : public runout_test::ScratchDirTest {
+ protected:
+  MapsTest() : ScratchDirTest("maps") {}
   void SetUp() override {
     GDALAllRegister();
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("runout_maps_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "run");
+    ScratchDirTest::SetUp();
+    fs::create_directories(run_dir());
   }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  [[nodiscard]] fs::path path(const std::string& name) const { return dir_ / name; }
+
+ public:  // helpers outside the tests read the run folder
   [[nodiscard]] fs::path run_dir() const { return dir_ / "run"; }
-  fs::path dir_;
 };
 
 /// Writes run/<name> on the standard grid: value(col, row); cells where value is NaN get
