@@ -16,6 +16,7 @@
 
 #include "app/io/slope_data.hpp"
 #include "profiles/slope.hpp"
+#include "tests/support/run_runout.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace runout_io_test {
@@ -69,32 +70,7 @@ inline runout::io::SlopeData small_slope() {
   return runout::io::slope_data(s, prov);
 }
 
-// Runs a command line; returns the exit status, stdout and stderr in out/err.
-inline int run(const std::string& args, const fs::path& dir, std::string& out, std::string& err) {
-  const fs::path o = dir / "cmd.stdout", e = dir / "cmd.stderr";
-  const std::string cmd = std::string(RUNOUT_EXE) + " " + args + " >'" + o.string() + "' 2>'" +
-                          e.string() + "'";
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  out = slurp(o);
-  err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// A path in single quotes for the shell. (Built with +=: GCC 12 gives a false -Wrestrict
-// for "'" + std::string&&.)
-inline std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
+using runout_test::q;
+using runout_test::run;
 
 }  // namespace runout_io_test

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "maps/envelopes.hpp"
+#include "tests/support/run_runout.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace runout_maps_test {
@@ -55,31 +56,8 @@ inline std::vector<double> range(double a, double b, double step) {
   return v;
 }
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// Runs `runout ARGS`; returns the exit status, stdout and stderr in out/err.
-inline int run(const std::string& args, const fs::path& dir, std::string& out, std::string& err) {
-  const fs::path o = dir / "cmd.stdout", e = dir / "cmd.stderr";
-  const std::string cmd = std::string(RUNOUT_EXE) + " " + args + " >'" + o.string() + "' 2>'" +
-                          e.string() + "'";
-  const int status = std::system(cmd.c_str());
-  out = slurp(o);
-  err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-inline std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
+using runout_test::q;
+using runout_test::run;
+using runout_test::slurp;
 
 }  // namespace runout_maps_test

@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "tests/support/run_runout.hpp"
 #include "tests/support/scratch_dir.hpp"
 #include "tests/support/synthetic_raster.hpp"
 
@@ -132,23 +133,6 @@ inline std::string point_wkt(double x, double y) {
   return s.str();
 }
 
-// Runs a command line; returns the exit status, stdout and stderr in out/err.
-inline int run(const std::string& args, const fs::path& dir, std::string& out, std::string& err) {
-  const fs::path o = dir / "cmd.stdout", e = dir / "cmd.stderr";
-  const std::string cmd = std::string(RUNOUT_EXE) + " " + args + " >'" + o.string() + "' 2>'" +
-                          e.string() + "'";
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  out = slurp(o);
-  err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using runout_test::run;
 
 }  // namespace runout_maps_test
