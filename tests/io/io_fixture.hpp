@@ -23,7 +23,7 @@ namespace runout_io_test {
 
 namespace fs = std::filesystem;
 
-class IoTest : public runout_test::ScratchDirTest {
+class IoTest : public runout::test::ScratchDirTest {
  protected:
   IoTest() : ScratchDirTest("io") {}
 
@@ -70,7 +70,7 @@ inline runout::io::SlopeData small_slope() {
   return runout::io::slope_data(s, prov);
 }
 
-using runout_test::q;
-using runout_test::run;
+using runout::test::q;
+using runout::test::run;
 
 }  // namespace runout_io_test

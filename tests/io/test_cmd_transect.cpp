@@ -3,8 +3,6 @@
 // surface within 1 mm, the GeoPackage of the lines, and errors that name the file.
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
-
-#include "tests/support/synthetic_raster.hpp"
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
@@ -14,6 +12,7 @@
 
 #include "io_fixture.hpp"
 #include "profiles/profile_csv.hpp"
+#include "tests/support/synthetic_raster.hpp"
 
 namespace rp = runout::profiles;
 using runout_io_test::IoTest;
@@ -47,22 +46,8 @@ class TransectCommand : public IoTest {
   }
 
   std::string write_dem(const std::string& name) const {
-    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
     const std::string p = path(name).string();
-    GDALDatasetUniquePtr ds(drv->Create(p.c_str(), kNx, kNy, 1, GDT_Float64, nullptr));
-    double gt[6] = {kX0, kPixel, 0.0, kY0, 0.0, -kPixel};
-    ds->SetGeoTransform(gt);
-    OGRSpatialReference srs;
-    srs.importFromEPSG(32643);
-    ds->SetSpatialRef(&srs);
-    std::vector<double> z(static_cast<std::size_t>(kNx) * kNy);
-    for (int j = 0; j < kNy; ++j)
-      for (int i = 0; i < kNx; ++i)
-        z[static_cast<std::size_t>(j) * kNx + i] =
-            surface(kX0 + (i + 0.5) * kPixel, kY0 - (j + 0.5) * kPixel);
-    EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, kNx, kNy, z.data(), kNx, kNy,
-                                             GDT_Float64, 0, 0),
-              CE_None);
+    EXPECT_TRUE(runout::test::write_synthetic_geotiff(p, 32643, kX0, kY0, kPixel, kNx, kNy, surface));
     return p;
   }
 

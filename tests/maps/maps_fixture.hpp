@@ -23,7 +23,7 @@ namespace runout_maps_test {
 
 namespace fs = std::filesystem;
 
-class MapStepTest : public runout_test::ScratchDirTest {
+class MapStepTest : public runout::test::ScratchDirTest {
  protected:
   MapStepTest() : ScratchDirTest("maps") {}
 };
@@ -56,8 +56,8 @@ inline std::vector<double> range(double a, double b, double step) {
   return v;
 }
 
-using runout_test::q;
-using runout_test::run;
-using runout_test::slurp;
+using runout::test::q;
+using runout::test::run;
+using runout::test::slurp;
 
 }  // namespace runout_maps_test

@@ -34,7 +34,7 @@ constexpr int kN = 10;
 inline double cx(int col) { return kX0 + (col + 0.5) * kCell; }
 inline double cy(int row) { return kY0 - (row + 0.5) * kCell; }
 
-class MapsTest : public runout_test::ScratchDirTest {
+class MapsTest : public runout::test::ScratchDirTest {
  protected:
   MapsTest() : ScratchDirTest("maps") {}
   void SetUp() override {
@@ -133,6 +133,6 @@ inline std::string point_wkt(double x, double y) {
   return s.str();
 }
 
-using runout_test::run;
+using runout::test::run;
 
 }  // namespace runout_maps_test

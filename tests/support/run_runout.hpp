@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-namespace runout_test {
+namespace runout::test {
 
 /// The whole file as a string (empty if it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {
@@ -45,4 +45,4 @@ inline std::string q(const std::filesystem::path& p) {
   return s;
 }
 
-}  // namespace runout_test
+}  // namespace runout::test

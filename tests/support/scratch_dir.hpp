@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-namespace runout_test {
+namespace runout::test {
 
 class ScratchDirTest : public ::testing::Test {
  protected:
@@ -31,4 +31,4 @@ class ScratchDirTest : public ::testing::Test {
   std::string prefix_;
 };
 
-}  // namespace runout_test
+}  // namespace runout::test
