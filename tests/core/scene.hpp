@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include <utility>
+
 #include "core/simulation.hpp"
 
 namespace runout::test {
@@ -42,6 +44,38 @@ inline MaterialTable table_of(const Material& m) {
   MaterialTable t;
   t.add(m);
   return t;
+}
+
+/// splitmix64: reproducible uniform numbers in [0, 1) on every platform.
+struct SplitMix64 {
+  std::uint64_t state;
+  double operator()() {
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+};
+
+/// nx x ny disks on a 1 m lattice from (0.5, 0.5) m, radii uniform in [0.3, 0.45) m, each
+/// velocity component uniform in [-v_scale/2, v_scale/2) m/s, in an open box of width nx and
+/// height 3 ny [m]: a bouncing packing, the same for the same seed.
+inline Simulation box_of_disks(const Material& mat, int nx, int ny, double v_scale, Settings s,
+                               std::uint64_t seed) {
+  Particles p;
+  SplitMix64 uniform{seed};
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double r = 0.3 + 0.15 * uniform();
+      p.add(0.5 + 1.0 * i, 0.5 + 1.0 * j, r, mat.density);
+      p.vx.back() = v_scale * (uniform() - 0.5);
+      p.vy.back() = v_scale * (uniform() - 0.5);
+    }
+  Walls w;
+  const double W = nx + 0.0, H = 3.0 * ny;
+  w.add_polyline({0.0, 0.0, W, W}, {H, 0.0, 0.0, H});
+  return Simulation(std::move(p), std::move(w), table_of(mat), s);
 }
 
 /// Largest |force| on polyline k of the simulation at the last evaluation [N].

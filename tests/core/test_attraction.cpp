@@ -36,29 +36,6 @@ double gap01(const Simulation& sim) {
   return std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
 }
 
-// Disks of alternating radius on a lattice in a box, random velocities (splitmix64).
-Simulation lattice_in_box(const Material& mat, int nx, int ny, double v_scale, Settings s) {
-  Particles p;
-  std::uint64_t state = 987654321;
-  auto uniform = [&state]() {
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      p.add(0.5 + 1.0 * i, 0.5 + 1.0 * j, 0.3 + 0.15 * uniform(), mat.density);
-      p.vx.back() = v_scale * (uniform() - 0.5);
-      p.vy.back() = v_scale * (uniform() - 0.5);
-    }
-  Walls w;
-  const double W = nx + 0.0, H = 3.0 * ny;
-  w.add_polyline({0.0, 0.0, W, W}, {H, 0.0, 0.0, H});
-  return Simulation(std::move(p), std::move(w), table_of(mat), s);
-}
-
 }  // namespace
 
 // The force on a free disk next to a fixed one follows the documented law at every gap:
@@ -171,7 +148,7 @@ TEST(Attraction, EnergyIsConservedWithoutDissipation) {
   const double f0 = 4000.0, d0 = 0.1;  // disks of ~600 kg/m, speeds ~0.5 m/s: 0.5 f0 d0 = 200 J
   Material mat = attracting(f0, d0, 0.0);
   mat.fric = 0.0;
-  Simulation sim = lattice_in_box(mat, 6, 6, 1.0, s);
+  Simulation sim = box_of_disks(mat, 6, 6, 1.0, s, 987654321);
   const double e0 = sim.energy().balance();
   const double k0 = sim.energy().kinetic();
   double worst = 0.0, deepest = 0.0;
@@ -193,7 +170,7 @@ TEST(Attraction, BalanceClosesInDampedCollapse) {
   s.local_damping = 0.2;
   Material mat = attracting(2000.0, 0.1, 0.2);
   mat.rr_fric = 0.1;
-  Simulation sim = lattice_in_box(mat, 8, 8, 1.0, s);
+  Simulation sim = box_of_disks(mat, 8, 8, 1.0, s, 987654321);
   const double e0 = sim.energy().balance();
   sim.run(20000);
   const Energy e = sim.energy();
@@ -210,8 +187,8 @@ TEST(Attraction, RangeWithoutForceIsBitIdentical) {
   Material plain = linear_material(1e7, 0.5, 0.2);
   Material ranged = plain;
   ranged.arr_d0 = 0.1;
-  Simulation a = lattice_in_box(plain, 6, 6, 1.0, s);
-  Simulation b = lattice_in_box(ranged, 6, 6, 1.0, s);
+  Simulation a = box_of_disks(plain, 6, 6, 1.0, s, 987654321);
+  Simulation b = box_of_disks(ranged, 6, 6, 1.0, s, 987654321);
   EXPECT_EQ(b.attraction_range(), 0.0);
   a.run(3000);
   b.run(3000);

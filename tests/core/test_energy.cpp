@@ -10,40 +10,13 @@
 
 using namespace runout::test;
 
-namespace {
-// n x m disks of alternating radius on a lattice inside a box, with initial velocities:
-// a bouncing packing.
-Simulation box_of_disks(const Material& mat, int nx, int ny, double v_scale, Settings s) {
-  Particles p;
-  std::uint64_t state = 12345;
-  auto uniform = [&state]() {  // splitmix64, reproducible on every platform
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double r = 0.3 + 0.15 * uniform();
-      p.add(0.5 + 1.0 * i, 0.5 + 1.0 * j, r, mat.density);
-      p.vx.back() = v_scale * (uniform() - 0.5);
-      p.vy.back() = v_scale * (uniform() - 0.5);
-    }
-  Walls w;
-  const double W = nx + 0.0, H = 3.0 * ny;
-  w.add_polyline({0.0, 0.0, W, W}, {H, 0.0, 0.0, H});
-  return Simulation(std::move(p), std::move(w), table_of(mat), s);
-}
-}  // namespace
-
 // No friction, no damping: contacts are conservative springs and Verlet's energy error is
 // bounded and O(dt^2). With 1/20 of the stable limit the relative error of the total over
 // 1e5 steps stays below 1e-4, as the issue asks.
 TEST(Energy, ElasticPackingConservesEnergy) {
   Settings s;
   s.dt_safety = 0.05;
-  Simulation sim = box_of_disks(linear_material(1e7, 0.0, 0.0), 8, 8, 4.0, s);
+  Simulation sim = box_of_disks(linear_material(1e7, 0.0, 0.0), 8, 8, 4.0, s, 12345);
   const double e0 = sim.energy().balance();
   const double scale = sim.energy().kinetic() + std::abs(sim.energy().potential);
   double worst = 0.0;
@@ -65,7 +38,7 @@ TEST(Energy, BalanceClosesInDampedCollapse) {
     s.local_damping = alpha;
     Material mat = linear_material(1e7, 0.5, 0.2);
     mat.rr_fric = 0.1;
-    Simulation sim = box_of_disks(mat, 10, 10, 1.0, s);
+    Simulation sim = box_of_disks(mat, 10, 10, 1.0, s, 12345);
     const double e0 = sim.energy().balance();
     sim.run(20000);
     const Energy e = sim.energy();
@@ -89,7 +62,7 @@ TEST(Energy, BalanceClosesWithHookeLaw) {
   Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
   mat.rr_fric = 0.1;
   mat.kroll = 1e7;
-  Simulation sim = box_of_disks(mat, 10, 10, 1.0, s);
+  Simulation sim = box_of_disks(mat, 10, 10, 1.0, s, 12345);
   const double e0 = sim.energy().balance();
   sim.run(20000);
   const Energy e = sim.energy();
@@ -103,10 +76,10 @@ TEST(Energy, BalanceClosesWithHookeLaw) {
 TEST(Energy, StableAtNineTenthsOfTheLimit) {
   Settings probe;
   Material mat = linear_material(1e7, 0.5, 0.0);
-  Simulation first = box_of_disks(mat, 12, 12, 1.0, probe);
+  Simulation first = box_of_disks(mat, 12, 12, 1.0, probe, 12345);
   Settings s;
   s.dt = 0.9 * first.stable_dt();
-  Simulation sim = box_of_disks(mat, 12, 12, 1.0, s);
+  Simulation sim = box_of_disks(mat, 12, 12, 1.0, s, 12345);
   const double e0 = sim.energy().balance();
   const double scale = std::abs(sim.energy().potential) + sim.energy().kinetic();
   double worst_growth = 0.0;
@@ -130,7 +103,7 @@ TEST(Energy, BalanceClosesAcrossAFrictionChange) {
   s.local_damping = 0.3;
   Material held = linear_material(1e7, 1.0, 0.2);
   held.rr_fric = 0.5;
-  Simulation sim = box_of_disks(held, 6, 6, 1.0, s);
+  Simulation sim = box_of_disks(held, 6, 6, 1.0, s, 12345);
   const double e0 = sim.energy().balance();
   sim.run(20000);
   Material soft = held;

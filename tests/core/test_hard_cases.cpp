@@ -33,17 +33,7 @@ Material field_material(double dp_sratio = 0.0) {
   return m;
 }
 
-// splitmix64: reproducible uniform numbers in [0, 1) on every platform.
-struct Uniform {
-  std::uint64_t state;
-  double operator()() {
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-};
+using Uniform = SplitMix64;
 
 bool state_finite(const Simulation& sim) {
   const Particles& p = sim.particles();

@@ -390,26 +390,9 @@ TEST(PoreWater, BondedInfiniteSlopeFailsWhenSaturated) {
 // and seepage work (work_pore_water) and drag (dissipated_pore_drag) close the balance
 // within 1 % of the dissipated energy, as Energy.BalanceClosesInDampedCollapse.
 TEST(PoreWater, EnergyBalanceCloses) {
-  Particles p;
-  std::uint64_t state = 4242;
-  auto uniform = [&state]() {
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 10; ++i) {
-      p.add(0.5 + i, 0.5 + j, 0.3 + 0.15 * uniform(), kRhoS);
-      p.vx.back() = uniform() - 0.5;
-      p.vy.back() = uniform() - 0.5;
-    }
-  Walls w;
-  w.add_polyline({0.0, 0.0, 10.0, 10.0}, {30.0, 0.0, 0.0, 30.0});
   Settings s;
   s.dt_safety = 0.2;
-  Simulation sim(p, w, table_of(linear_material(1e7, 0.5, 0.2, kRhoS)), s);
+  Simulation sim = box_of_disks(linear_material(1e7, 0.5, 0.2, kRhoS), 10, 10, 1.0, s, 4242);
   PoreWater water;
   water.surface_x_m = {0.0, 10.0};
   water.surface_y_m = {7.0, 3.0};  // 22 degrees: seepage towards +x, down the table

@@ -57,14 +57,7 @@ struct Pile {
 };
 
 void add_pile(Particles& p, const Pile& pile, double density, std::uint64_t seed) {
-  std::uint64_t s = seed;
-  auto u = [&] {  // splitmix64
-    s += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = s;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
+  SplitMix64 u{seed};
   for (int j = 0; j < pile.ny; ++j)
     for (int i = 0; i < pile.nx; ++i)
       p.add(pile.x0 + 0.55 + 1.0 * i + 0.05 * (j % 2), 0.51 + 1.0 * j, 0.4 + 0.1 * u(), density);
