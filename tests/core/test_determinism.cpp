@@ -293,17 +293,20 @@ void check_skewed_steps(bool energy) {
   EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
   EXPECT_EQ(a.rebuilds, d.rebuilds);
   EXPECT_EQ(a.s, d.s) << "4 threads differ from 1";
-  // Whether a step is undone depends on the timing: thread 0 runs ahead when thread 1 is
-  // slower. That happened at 15 and 17 of the 26 rebuilds in two runs; up to 3 runs
-  // must show it at least once, so that the undoing is tested. A step undone exists only
-  // in the skewed steps: seeing one also shows they ran.
+  // Whether a step is undone depends on the timing: a thread runs ahead when the next one
+  // is slower. On 2 threads that happened at 15 and 17 of the 26 rebuilds in two runs, and
+  // at none in three runs under ASan on a loaded machine (CI of b920074, where 3 and 4
+  // threads undid 6 and 9). So up to 3 runs on 2 threads, and some run of 2, 3 or 4 threads
+  // must have undone a step, so that the undoing is tested (the same code on any count). A
+  // step undone exists only in the skewed steps: seeing one also shows they ran.
   SkewedOut b;
   for (int attempt = 0; attempt < 3 && b.undone == 0; ++attempt) {
     b = run_skewed(2, energy);
     EXPECT_EQ(a.rebuilds, b.rebuilds);
     EXPECT_EQ(a.s, b.s) << "2 threads differ from 1";
   }
-  EXPECT_GT(b.undone, 0u) << "no step was undone: the test did not test the undoing";
+  EXPECT_GT(b.undone + c.undone + d.undone, 0u)
+      << "no step was undone on 2, 3 or 4 threads: the test did not test the undoing";
   std::printf("[ measured ] energy %d: %llu rebuilds; steps undone: %llu on 2 threads, %llu on 3, %llu on 4\n",
               energy ? 1 : 0, static_cast<unsigned long long>(a.rebuilds),
               static_cast<unsigned long long>(b.undone), static_cast<unsigned long long>(c.undone),
