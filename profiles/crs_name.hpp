@@ -1,7 +1,7 @@
 #pragma once
 // The short name of a coordinate reference system for messages and reports: "EPSG:32643"
-// where it has an authority and a code, else its own name. Header-only, so that maps/ and
-// app/io can use it without linking the profiles; every user reads GDAL/OGR already.
+// where it has an authority and a code, else its own name. Header-only, so that maps/ can
+// use it without linking the profiles; every user reads GDAL/OGR already.
 #include <ogr_spatialref.h>
 
 #include <string>

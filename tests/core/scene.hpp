@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-
 #include <utility>
 
 #include "core/simulation.hpp"
