@@ -809,8 +809,8 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       // Skewed steps: the region of the lock step below without its barrier per step, where
       // no step needs the sums of the one before (walls at rest, so no wall moves between
       // steps; energies feed nothing back, and are added in step order, below). Thread t
-      // waits only for what it reads: thread t + 1's drift before its last chunk (which reads range c1 and adds forces to it), thread t - 1's
-      // signal before range c0. So one thread's slow step need not hold up the other at once
+      // waits only for what it reads: thread t + 1's drift before its last chunk (which
+      // reads range c1 and adds forces to it), thread t - 1's signal before range c0. So one thread's slow step need not hold up the other at once
       // (the step times of two threads scatter by ~10 % on this project's machines:
       // bench/RESULTS.md, run 25), but the slack is short: thread t + 1 cannot end step k
       // before thread t's last chunk of it, and thread t runs no more than its room for
@@ -841,9 +841,11 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if constexpr (E) skew_blk_.resize(kSlices * 3 * nbs);
       std::uint64_t summed = 0;  // steps whose sums are added (thread 0)
       team_summed_.reset(1);
+      auto blk_slice = [&](std::uint64_t m) {  // step m's pair-block energies (E)
+        return E ? skew_blk_.data() + (m % kSlices) * 3 * nbs : nullptr;
+      };
       auto add_step = [&](std::uint64_t m) {
-        const auto r0 = static_cast<std::int64_t>(m % kSlices) * nchunk;
-        particle_pass_end<E>(nchunk, r0, E ? skew_blk_.data() + (m % kSlices) * 3 * nbs : nullptr, nbs);
+        particle_pass_end<E>(nchunk, static_cast<std::int64_t>(m % kSlices) * nchunk, blk_slice(m), nbs);
       };
       // Room for the copies: a fixed amount per thread (StepUndo), whatever the size of
       // the scene; a thread that has filled it waits for the test.
@@ -978,7 +980,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         bool quit = false;
         for (;;) {  // step k, at the positions of drift k
           const std::int64_t slots = static_cast<std::int64_t>(k % kSlices) * nchunk;  // range_sums_ slice
-          double* const eblk = E ? skew_blk_.data() + (k % kSlices) * 3 * nbs : nullptr;
+          double* const eblk = blk_slice(k);
           if constexpr (E) {
             if (t == 0) {
               // Steps finished by every thread, in order; step k - kSlices at least.

@@ -235,10 +235,14 @@ TEST(Determinism, AttractionAndPoreWaterDoNotDependOnThreadCount) {
 // history), over many rebuilds: positions and velocities bit for bit those of one thread.
 namespace {
 
+struct SkewedOut {
+  std::vector<double> s;  // x, y, vx, vy, omega by id; with energy, then the energies
+  std::uint64_t rebuilds = 0, undone = 0;
+};
+
 // The skewed steps' scene: a dense block with rolling resistance on a floor, gravity tilted
-// 30 degrees, 1500 steps on `threads` threads, every pass on the team; read(sim) after.
-template <class Read>
-void run_skewed_scene(int threads, bool energy, Read&& read) {
+// 30 degrees, 1500 steps on `threads` threads, every pass on the team.
+SkewedOut run_skewed(int threads, bool energy) {
   omp_set_num_threads(threads);
   Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
   mat.rr_fric = 0.05;
@@ -253,27 +257,17 @@ void run_skewed_scene(int threads, bool energy, Read&& read) {
   Simulation sim(dense_block(false), dense_floor(), table_of(mat), s);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.run(1500);
-  read(sim);
-  omp_set_num_threads(omp_get_num_procs());
-}
-
-struct SkewedOut {
-  std::vector<double> s;  // x, y, vx, vy, omega by id; with energy, then the energies
-  std::uint64_t rebuilds = 0, undone = 0;
-};
-SkewedOut run_skewed(int threads, bool energy) {
   SkewedOut o;
-  run_skewed_scene(threads, energy, [&](const Simulation& sim) {
-    o.s = state_by_id(sim.particles());
-    if (energy) {
-      const Energy e = sim.energy();
-      for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
-                       e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
-        o.s.push_back(v);
-    }
-    o.rebuilds = sim.stats().rebuilds;
-    o.undone = sim.stats().team_steps_undone;
-  });
+  o.s = state_by_id(sim.particles());
+  if (energy) {
+    const Energy e = sim.energy();
+    for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
+                     e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
+      o.s.push_back(v);
+  }
+  o.rebuilds = sim.stats().rebuilds;
+  o.undone = sim.stats().team_steps_undone;
+  omp_set_num_threads(omp_get_num_procs());
   return o;
 }
 
