@@ -237,6 +237,7 @@ namespace {
 
 struct SkewedOut {
   std::vector<double> s;  // x, y, vx, vy, omega by id; with energy, then the energies
+  double dashpot_j = 0.0, friction_j = 0.0;  // with energy: dissipated by dashpots and friction [J]
   std::uint64_t rebuilds = 0, undone = 0;
 };
 
@@ -264,6 +265,8 @@ SkewedOut run_skewed(int threads, bool energy) {
     for (double v : {e.dissipated_dashpot, e.dissipated_friction, e.dissipated_rolling,
                      e.dissipated_local_damping, e.work_walls, e.kinetic(), e.strain, e.balance()})
       o.s.push_back(v);
+    o.dashpot_j = e.dissipated_dashpot;
+    o.friction_j = e.dissipated_friction;
   }
   o.rebuilds = sim.stats().rebuilds;
   o.undone = sim.stats().team_steps_undone;
@@ -280,8 +283,8 @@ void check_skewed_steps(bool energy) {
   EXPECT_GE(a.rebuilds, 10u);  // undoing happens at rebuilds: enough of them
   EXPECT_EQ(a.undone, 0u);     // one thread never runs ahead
   if (energy) {
-    EXPECT_GT(a.s[a.s.size() - 8], 0.0);  // the dashpots dissipated something
-    EXPECT_GT(a.s[a.s.size() - 7], 0.0);  // and friction
+    EXPECT_GT(a.dashpot_j, 0.0);  // the dashpots dissipated something
+    EXPECT_GT(a.friction_j, 0.0);  // and friction
   }
   EXPECT_EQ(a.rebuilds, c.rebuilds);
   EXPECT_EQ(a.s, c.s) << "3 threads differ from 1";
