@@ -12,3 +12,7 @@ target_link_libraries(runout_sparse_team PRIVATE runout::core)
 find_package(Threads REQUIRED)
 add_executable(runout_core_to_core core_to_core.cpp)
 target_link_libraries(runout_core_to_core PRIVATE Threads::Threads)
+# The re-ordering's gather and copy on two threads: halves of one set of arrays against a
+# set each (Particles::reorder_part(); bench/RESULTS.md, 2026-12-24 morning).
+add_executable(runout_halves_copy halves_copy.cpp)
+target_link_libraries(runout_halves_copy PRIVATE Threads::Threads)
