@@ -8,68 +8,30 @@
 // every rep. Prints one JSON object: the median and the extremes over 9 batches of 20,000
 // round trips, in nanoseconds per round trip.
 //   build/bin/runout_core_to_core [cpu_a cpu_b]   (default: the first two CPUs allowed)
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <thread>
 #include <vector>
+
+#include "cpu_pair.hpp"
 
 namespace {
 
 constexpr int kBatches = 9;
 constexpr long kRoundTrips = 20000;
 
-bool pin(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
-
-bool parse_cpu(const char* text, int& cpu) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < 0 || v >= CPU_SETSIZE) return false;
-  cpu = static_cast<int>(v);
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int cpu[2] = {-1, -1};
-  if (argc == 3) {
-    for (int k = 0; k < 2; ++k)
-      if (!parse_cpu(argv[k + 1], cpu[k])) {
-        std::fprintf(stderr, "runout_core_to_core: CPU %d must be a CPU number, got '%s'\n",
-                     k + 1, argv[k + 1]);
-        return 2;
-      }
-  } else if (argc == 1) {
-    cpu_set_t allowed;
-    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) {
-      std::perror("runout_core_to_core: sched_getaffinity");
-      return 1;
-    }
-    for (int c = 0, k = 0; c < CPU_SETSIZE && k < 2; ++c)
-      if (CPU_ISSET(c, &allowed)) cpu[k++] = c;
-  } else {
+  int cpu[2];
+  if (argc != 1 && argc != 3) {
     std::fprintf(stderr, "usage: runout_core_to_core [cpu_a cpu_b]\n");
     return 2;
   }
-  if (cpu[0] < 0 || cpu[1] < 0) {
-    std::fprintf(stderr, "runout_core_to_core: needs two CPUs; this process may use one\n");
-    return 1;
-  }
-  if (cpu[0] == cpu[1]) {  // the two threads would take turns on one CPU, a time slice each
-    std::fprintf(stderr, "runout_core_to_core: the two CPUs must differ, got %d twice\n", cpu[0]);
-    return 2;
-  }
+  if (const int rc = runout::bench::cpu_pair("runout_core_to_core", argc - 1, argv + 1, cpu); rc != 0) return rc;
+  using runout::bench::pin;
   if (!pin(cpu[0])) {
     std::fprintf(stderr, "runout_core_to_core: cannot pin to CPU %d\n", cpu[0]);
     return 1;

@@ -10,9 +10,6 @@
 // two threads over n/2 each in arrays of their own. Prints one JSON object: the median time
 // per repetition of each loop, in nanoseconds, for each layout and thread.
 //   build/bin/runout_halves_copy [n [cpu_a cpu_b]]   (default: 5000, the first two CPUs allowed)
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -23,16 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include "cpu_pair.hpp"
+
 namespace {
 
-constexpr int kReps = 4000;  // each ~1 us: long enough for medians, short beside the machine's noise
+using runout::bench::pin;
 
-bool pin(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
+constexpr int kReps = 4000;  // each ~1 us: long enough for medians, short beside the machine's noise
 
 // Two arrays, their scratch and the permutation: what one call of detail::permute() reads
 // and writes (core/particles.hpp).
@@ -115,16 +109,19 @@ Timing time_loops(Arrays& s, std::size_t k0, std::size_t k1, Sync&& sync) {
   return {median(g), median(c)};
 }
 
-// Two pinned threads; thread t runs body(t) after the start barrier.
+// Two threads, pinned to cpu0 and cpu1; thread t runs body(t). False if either could not
+// be pinned (the timings are then not of those CPUs).
 template <class F>
-void on_two(int cpu0, int cpu1, F&& body) {
+bool on_two(int cpu0, int cpu1, F&& body) {
+  bool pinned1 = false;
   std::thread other([&] {
-    pin(cpu1);
+    pinned1 = pin(cpu1);
     body(1);
   });
-  pin(cpu0);
+  const bool pinned0 = pin(cpu0);
   body(0);
   other.join();
+  return pinned0 && pinned1;
 }
 
 }  // namespace
@@ -140,46 +137,44 @@ int main(int argc, char** argv) {
     }
     n = static_cast<std::size_t>(v);
   }
-  int cpu0 = -1, cpu1 = -1;
-  if (argc > 3) {
-    cpu0 = std::atoi(argv[2]);
-    cpu1 = std::atoi(argv[3]);
-  } else {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0)
-      for (int c = 0; c < CPU_SETSIZE; ++c)
-        if (CPU_ISSET(c, &set)) {
-          if (cpu0 < 0) cpu0 = c;
-          else if (cpu1 < 0) cpu1 = c;
-        }
-  }
-  if (cpu0 < 0 || cpu1 < 0 || cpu0 == cpu1) {
-    std::fprintf(stderr, "runout_halves_copy: needs two distinct CPUs (got %d and %d)\n", cpu0, cpu1);
+  int cpu[2];
+  if (argc == 3 || argc > 4) {
+    std::fprintf(stderr, "usage: runout_halves_copy [n [cpu_a cpu_b]]\n");
     return 2;
   }
+  if (const int rc = runout::bench::cpu_pair("runout_halves_copy", argc == 4 ? 2 : 0, argv + 2, cpu); rc != 0)
+    return rc;
+  const int cpu0 = cpu[0], cpu1 = cpu[1];
 
   Timing one;
   {
     Arrays s(n);
-    pin(cpu0);
+    if (!pin(cpu0)) {
+      std::fprintf(stderr, "runout_halves_copy: cannot pin to CPU %d\n", cpu0);
+      return 1;
+    }
     one = time_loops(s, 0, n, [] {});
   }
+  bool pinned = true;
   Timing shared[2], own[2];
   {
     Arrays s(n);
     SpinBarrier bar;
-    on_two(cpu0, cpu1, [&](int t) {
+    pinned = pinned && on_two(cpu0, cpu1, [&](int t) {
       const std::size_t k0 = t == 0 ? 0 : n / 2, k1 = t == 0 ? n / 2 : n;
       shared[t] = time_loops(s, k0, k1, [&] { bar.arrive_and_wait(); });
     });
   }
   {
     SpinBarrier bar;
-    on_two(cpu0, cpu1, [&](int t) {
+    pinned = pinned && on_two(cpu0, cpu1, [&](int t) {
       Arrays s(n / 2);  // allocated by the thread that uses it
       own[t] = time_loops(s, 0, n / 2, [&] { bar.arrive_and_wait(); });
     });
+  }
+  if (!pinned) {
+    std::fprintf(stderr, "runout_halves_copy: cannot pin to CPUs %d and %d\n", cpu0, cpu1);
+    return 1;
   }
   std::printf(
       "{\"n\": %zu, \"cpus\": [%d, %d], \"one_thread_all\": {\"gather_ns\": %.0f, \"copy_ns\": %.0f}, "
