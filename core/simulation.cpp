@@ -810,9 +810,10 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       // no step needs the sums of the one before (walls at rest, so no wall moves between
       // steps; energies feed nothing back, and are added in step order, below). Thread t
       // waits only for what it reads: thread t + 1's drift before its last chunk (which
-      // reads range c1 and adds forces to it), thread t - 1's signal before range c0. So one thread's slow step need not hold up the other at once
-      // (the step times of two threads scatter by ~10 % on this project's machines:
-      // bench/RESULTS.md, run 25), but the slack is short: thread t + 1 cannot end step k
+      // reads range c1 and adds forces to it), thread t - 1's signal before range c0. So one
+      // thread's slow step need not hold up the other at once (the step times of two
+      // threads scatter by ~10 % on this project's machines: bench/RESULTS.md, run 25),
+      // but the slack is short: thread t + 1 cannot end step k
       // before thread t's last chunk of it, and thread t runs no more than its room for
       // copies (below) into step k + 1 before thread t + 1 has posted its drift of step k.
       // The rebuild test of step k, on the largest speed of all disks after their drift to
