@@ -12,16 +12,20 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "app/lammps_data.hpp"
+#include "app/output_files.hpp"
 #include "core/simulation.hpp"
 
 namespace runout::app {
@@ -37,6 +41,7 @@ struct BenchOptions {
   double theta_deg = 30.0;
   double density = 1570.0;
   double pause_s = 0.5;
+  std::string step_times;  // --step-times: file for the step clock (empty: none)
 };
 
 // Resident set now [bytes], from /proc/self/statm.
@@ -74,7 +79,28 @@ double max_x(const core::Particles& p) {
   return p.size() ? *std::max_element(p.x.begin(), p.x.end()) : 0.0;
 }
 
+// The step clock (core::StepClock) as JSON, in seconds from the first step's start.
+nlohmann::json step_times_json(const core::StepClock& c, const BenchOptions& o, std::size_t n) {
+  const double t0 = c.step_start_s.empty() ? 0.0 : c.step_start_s.front();
+  auto rel = [t0](const std::vector<double>& v) {
+    std::vector<double> r(v.size());
+    std::transform(v.begin(), v.end(), r.begin(), [t0](double t) { return t - t0; });
+    return r;
+  };
+  return {{"particles", n},        {"law", o.law},
+          {"threads", o.threads},  {"steps", c.step_start_s.size()},
+          {"step_start_s", rel(c.step_start_s)},
+          {"end_s", c.end_s - t0}, {"build_start_s", rel(c.build_start_s)},
+          {"build_end_s", rel(c.build_end_s)}};
+}
+
 int run_bench(const BenchOptions& o) {
+  if (!o.step_times.empty()) {  // before the run, not after it
+    const auto dir = std::filesystem::absolute(o.step_times).parent_path();
+    if (!std::filesystem::is_directory(dir))
+      throw std::runtime_error("--step-times " + o.step_times + ": no folder " + dir.string() +
+                               "; give a file in an existing folder");
+  }
   const std::size_t rss_start = current_rss_bytes();
   const std::size_t anon_start = anon_rss_bytes();
   omp_set_num_threads(o.threads);
@@ -117,6 +143,7 @@ int run_bench(const BenchOptions& o) {
   s.skin = o.skin;
   s.track_energy = false;
   s.time_phases = true;
+  s.time_steps = !o.step_times.empty();
   s.max_initial_overlap = 0.25;  // a slab settled under gravity by LAMMPS overlaps ~10 %
   const double th = o.theta_deg * std::numbers::pi / 180.0;
   s.gravity_x = 9.81 * std::sin(th);
@@ -164,6 +191,8 @@ int run_bench(const BenchOptions& o) {
       {"pairs_listed", sim.pairs().size()},
       {"contacts_end", sim.contact_count()},
   };
+  if (!o.step_times.empty())
+    write_atomically(o.step_times, [&](std::ostream& f) { f << step_times_json(sim.step_clock(), o, n).dump() << "\n"; });
   std::cout << out.dump() << "\n";
   return 0;
 }
@@ -191,6 +220,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--skin", o->skin, "Verlet skin [m]; 0 = 0.2 x largest radius")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--step-times", o->step_times,
+                  "write when each timed step started and each list build ran (JSON, seconds "
+                  "from the first step) to this file: for bench/step_times.py");
   cmd->add_option("--theta", o->theta_deg, "incline angle [deg]")->check(CLI::Range(0.0, 89.0))->capture_default_str();
   cmd->callback([o]() { throw CLI::RuntimeError(run_bench(*o)); });
 }

@@ -140,6 +140,7 @@ void Simulation::build_wall_grid(double pxmin, double pxmax, double pymin, doubl
 void Simulation::rebuild() {
   const std::size_t n = p_.size();
   ++stats_.rebuilds;
+  if (s_.time_steps) clock_.build_start_s.push_back(omp_get_wtime());
 
   // 1. Bin particles into cells of size >= 2 r_max + skin: every listed pair lies in
   //    neighbouring cells. 2. Optionally re-order the particles in cell order for cache
@@ -632,6 +633,7 @@ void Simulation::rebuild() {
   const std::size_t nb = std::max((n + kBlock - 1) / kBlock, (np + kBlock - 1) / kBlock);
   for (auto* v : {&blk_dashpot_, &blk_friction_, &blk_rolling_})
     v->resize(std::max(v->size(), nb), 0.0);
+  if (s_.time_steps) clock_.build_end_s.push_back(omp_get_wtime());
 }
 
 // Chunks of pairs (pair_pass()) run in parallel when no particle is in two chunks of the

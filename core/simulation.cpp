@@ -320,7 +320,15 @@ void Simulation::prepare() {
   dispatch([this]<ContactLaw L, bool R, bool E>() { evaluate_forces<L, R, E>(); });
 }
 
+void Simulation::mark_step() {
+  if (s_.time_steps) clock_.step_start_s.push_back(omp_get_wtime());
+}
+
 void Simulation::run(std::uint64_t n) {
+  if (s_.time_steps) {  // room for n marks: no growth in a team region (geometric, for many short runs)
+    std::vector<double>& v = clock_.step_start_s;
+    if (v.capacity() < v.size() + n) v.reserve(std::max(v.size() + n, 2 * v.capacity()));
+  }
   dispatch([this, n]<ContactLaw L, bool R, bool E>() {
     for (std::uint64_t k = 0; k < n;) k += step_impl<L, R, E>(n - k);
   });
@@ -349,6 +357,7 @@ std::uint64_t Simulation::step_impl(std::uint64_t n) {
   // up to n steps, until the list must be rebuilt (it returns false after that drift).
   TeamRun team;
   const bool teamed = team_step_ok();
+  if (!teamed) mark_step();  // a team's thread 0 marks its steps
   const bool whole = teamed ? pair_pass<L, Rolling, E, true, true>(n, &team) : (drift(), false);
   double t1 = timed ? omp_get_wtime() : 0.0;
   if (timed) {
@@ -377,6 +386,7 @@ std::uint64_t Simulation::step_impl(std::uint64_t n) {
     time_ += dt_;
     ++stats_.steps;
   }
+  if (s_.time_steps) clock_.end_s = omp_get_wtime();
   return done;
 }
 
@@ -980,6 +990,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         std::uint64_t k = 0;
         bool quit = false;
         for (;;) {  // step k, at the positions of drift k
+          if (t == 0) mark_step();  // (a step left for a rebuild is run after the region)
           const std::int64_t slots = static_cast<std::int64_t>(k % kSlices) * nchunk;  // range_sums_ slice
           double* const eblk = blk_slice(k);
           if constexpr (E) {
@@ -1156,6 +1167,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         if constexpr (Drift) {
           note_work(omp_get_wtime());
           step_sync_.arrive_and_wait(nth, [&] { between(k, nth); });
+          if (t == 0) mark_step();  // (a step left for a rebuild is run after the region)
           const double w1 = omp_get_wtime();
           if (t == 0) drift_t0 += w1 - td;
           if (!go) break;

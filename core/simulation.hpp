@@ -62,6 +62,22 @@ struct Settings {
   /// Accumulate the wall-clock time of each phase of step() in stats() (four clock reads
   /// per step: off by default, for small scenes whose step takes a microsecond).
   bool time_phases = false;
+  /// Record when each step starts and each list build runs (StepClock): one clock read a
+  /// step, on the thread that leads it. For the spread of step times in benchmarks; off by
+  /// default. It changes no result.
+  bool time_steps = false;
+};
+
+/// With Settings::time_steps, wall-clock marks [s] (omp_get_wtime) of the steps and the
+/// list builds, in order. Step k ran from step_start_s[k] to step_start_s[k + 1] (the last
+/// to end_s), on whichever thread led it: thread 0 of a team. A build belongs to the step
+/// in whose span it starts; builds before the first step are those of the first forces.
+/// For benchmarks: not part of the state.
+struct StepClock {
+  std::vector<double> step_start_s;
+  std::vector<double> build_start_s;
+  std::vector<double> build_end_s;
+  double end_s = 0.0;  ///< end of the last step
 };
 
 /// Counters of the neighbour search, for diagnostics and benchmarks.
@@ -119,6 +135,7 @@ class Simulation {
   [[nodiscard]] double dt() const { return dt_; }      ///< time step [s]
   [[nodiscard]] double stable_dt() const { return dt_crit_; }  ///< stable limit [s]
   [[nodiscard]] const SearchStats& stats() const { return stats_; }
+  [[nodiscard]] const StepClock& step_clock() const { return clock_; }
   [[nodiscard]] const PairList& pairs() const { return pairs_; }
   [[nodiscard]] const WallList& wall_contacts() const { return wc_; }
 
@@ -323,6 +340,8 @@ class Simulation {
   bool forces_ready_ = false;
   bool forces_zeroed_ = false;  ///< drift() zeroed p_.fx, fy, moment for the pair pass
   SearchStats stats_;
+  StepClock clock_;  // Settings::time_steps
+  void mark_step();  // the start of a step, with Settings::time_steps
 
   // Wall grid: wall segments binned to cells, rebuilt with the lists.
   double wg_x0_ = 0.0, wg_y0_ = 0.0, wg_h_ = 1.0;

@@ -11,10 +11,11 @@ gtest_discover_tests(runout_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "${RUNOUT_TEST_ENV}")
 
 # The bench command end to end on a tiny LAMMPS data file: JSON with the documented keys,
-# and a slab on a 30 degree incline whose front moves downslope.
+# a slab on a 30 degree incline whose front moves downslope, and the step clock's file.
 add_test(NAME cli.bench_smoke
          COMMAND ${CMAKE_COMMAND} -DRUNOUT=$<TARGET_FILE:runout>
                  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/tiny_block.data
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench_smoke
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.cmake)
 add_test(NAME cli.help_on_every_subcommand COMMAND runout bench --help)
 add_test(NAME cli.bad_data_file_fails

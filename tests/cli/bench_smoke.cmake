@@ -41,3 +41,42 @@ endif()
 if(NOT pause EQUAL 1 OR secp GREATER 0.5)
   message(FATAL_ERROR "pause ${pause} s, step loop ${secp} s: the pause must be untimed")
 endif()
+
+# The step clock (--step-times): one start per timed step, in time order (seconds from the
+# first), one build per list build (the first, for the first forces, before step 0), and the
+# same front.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${RUNOUT} bench --data ${DATA} --steps 2000 --threads 2 --pause 0
+                        --step-times ${OUT}/steps.json
+                OUTPUT_VARIABLE out3 RESULT_VARIABLE rc3)
+if(NOT rc3 EQUAL 0)
+  message(FATAL_ERROR "runout bench --step-times failed (${rc3}): ${out3}")
+endif()
+string(JSON x1s GET "${out3}" max_x_end)
+if(NOT x1s STREQUAL x1)
+  message(FATAL_ERROR "the step clock changed the front: ${x1} without, ${x1s} with")
+endif()
+file(READ ${OUT}/steps.json clock)
+string(JSON nsteps GET "${clock}" steps)
+string(JSON nstarts LENGTH "${clock}" step_start_s)
+string(JSON nbuilds LENGTH "${clock}" build_start_s)
+string(JSON rebuilds GET "${out3}" neighbor_rebuilds)
+if(NOT nsteps EQUAL 2000 OR NOT nstarts EQUAL 2000 OR NOT nbuilds EQUAL rebuilds)
+  message(FATAL_ERROR "step clock: ${nsteps} steps, ${nstarts} starts, ${nbuilds} builds "
+                      "for 2000 steps and ${rebuilds} builds")
+endif()
+string(JSON first GET "${clock}" step_start_s 0)
+string(JSON last GET "${clock}" step_start_s 1999)
+string(JSON end GET "${clock}" end_s)
+if(NOT first EQUAL 0 OR NOT last GREATER first OR end LESS last)
+  message(FATAL_ERROR "step clock out of order: first ${first}, last ${last}, end ${end} s")
+endif()
+
+# A file in a folder that does not exist: refused before the run, with the path named.
+execute_process(COMMAND ${RUNOUT} bench --data ${DATA} --steps 10 --pause 0
+                        --step-times ${OUT}/no/such/steps.json
+                ERROR_VARIABLE err4 RESULT_VARIABLE rc4)
+if(rc4 EQUAL 0 OR NOT err4 MATCHES "no/such/steps.json" OR EXISTS ${OUT}/no)
+  message(FATAL_ERROR "--step-times into a missing folder: exit ${rc4}, message '${err4}'")
+endif()

@@ -319,6 +319,65 @@ TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) { check_ske
 // energies, like the motion, must be those of one thread bit for bit, steps undone or not.
 TEST(Determinism, SkewedTeamStepsWithEnergiesGiveTheSameNumbersOnAnyThreadCount) { check_skewed_steps(true); }
 
+// The step clock (Settings::time_steps) marks the start of every step, on the thread that
+// leads it, and every list build; a step left by a team's region for a rebuild is marked
+// once. On 1 and 2 threads, with the walls at rest (the skewed team steps) and moving (the
+// team's lock step), and through run() and step(): one mark per step, two per build, in
+// time order, and the same bits as without the clock.
+TEST(Determinism, StepClockMarksEveryStepAndBuildAndChangesNoBit) {
+  struct Out {
+    std::vector<double> s;  // state_by_id()
+    StepClock clock;
+    std::uint64_t steps = 0, rebuilds = 0;
+  };
+  auto run = [](int threads, bool walls_move, bool clock) {
+    omp_set_num_threads(threads);
+    Settings s;
+    s.dt = 2e-4;
+    s.law = ContactLaw::Hooke;
+    s.parallel_min = 0;
+    s.max_initial_overlap = 0.05;
+    s.track_energy = false;
+    s.time_steps = clock;
+    Simulation sim(dense_block(false), dense_floor(), table_of(hooke_material(2e7, 1e7, 100.0, 50.0, 0.3)), s);
+    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+    if (walls_move) sim.set_wall_velocity(0, 0.0, -1e-3);  // 0.3 mm down in the 0.3 s run
+    sim.run(700);
+    sim.step();
+    sim.run(799);
+    Out o{state_by_id(sim.particles()), sim.step_clock(), sim.stats().steps, sim.stats().rebuilds};
+    omp_set_num_threads(omp_get_num_procs());
+    return o;
+  };
+  for (bool walls_move : {false, true}) {
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(testing::Message() << threads << " threads, walls " << (walls_move ? "moving" : "at rest"));
+      const Out off = run(threads, walls_move, false), on = run(threads, walls_move, true);
+      EXPECT_EQ(on.s, off.s) << "the clock changed the motion";
+      EXPECT_TRUE(off.clock.step_start_s.empty() && off.clock.build_start_s.empty());  // off: nothing kept
+      const StepClock& c = on.clock;
+      ASSERT_EQ(on.steps, 1500u);
+      ASSERT_EQ(c.step_start_s.size(), on.steps);  // (then back() below exists)
+      EXPECT_GE(on.rebuilds, 10u);  // enough builds inside steps to place
+      ASSERT_EQ(c.build_start_s.size(), on.rebuilds);
+      ASSERT_EQ(c.build_end_s.size(), on.rebuilds);
+      EXPECT_TRUE(std::is_sorted(c.step_start_s.begin(), c.step_start_s.end()));
+      EXPECT_GE(c.end_s, c.step_start_s.back());
+      // Builds in order, each within the run of steps after the first forces' build (the
+      // first one, before step 0).
+      EXPECT_LT(c.build_end_s.front(), c.step_start_s.front());
+      for (std::size_t b = 0; b < c.build_start_s.size(); ++b) {
+        EXPECT_LE(c.build_start_s[b], c.build_end_s[b]);
+        if (b > 0) {
+          EXPECT_GE(c.build_start_s[b], c.build_end_s[b - 1]);
+          EXPECT_GT(c.build_start_s[b], c.step_start_s.front());
+          EXPECT_LT(c.build_end_s[b], c.end_s);
+        }
+      }
+    }
+  }
+}
+
 // The list build scans in place: each thread into its part of the new list, with room for
 // its rows' count in the previous list and a little more. A lattice that contracts towards
 // its centre multiplies its pairs from build to build, so the parts outgrow that room and
