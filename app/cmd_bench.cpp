@@ -192,7 +192,8 @@ int run_bench(const BenchOptions& o) {
       {"contacts_end", sim.contact_count()},
   };
   if (!o.step_times.empty())
-    write_atomically(o.step_times, [&](std::ostream& f) { f << step_times_json(sim.step_clock(), o, n).dump() << "\n"; });
+    write_atomically(o.step_times,
+                     [&](std::ostream& f) { f << step_times_json(sim.step_clock(), o, n).dump() << "\n"; });
   std::cout << out.dump() << "\n";
   return 0;
 }

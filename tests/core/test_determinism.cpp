@@ -241,6 +241,16 @@ struct SkewedOut {
   std::uint64_t rebuilds = 0, undone = 0;
 };
 
+// Settings of the skewed steps' scenes: every pass on the team.
+Settings team_settings() {
+  Settings s;
+  s.dt = 2e-4;
+  s.law = ContactLaw::Hooke;
+  s.parallel_min = 0;
+  s.max_initial_overlap = 0.05;
+  return s;
+}
+
 // The skewed steps' scene: a dense block with rolling resistance on a floor, gravity tilted
 // 30 degrees, 1500 steps on `threads` threads, every pass on the team.
 SkewedOut run_skewed(int threads, bool energy) {
@@ -248,11 +258,7 @@ SkewedOut run_skewed(int threads, bool energy) {
   Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
   mat.rr_fric = 0.05;
   mat.kroll = 1e7;
-  Settings s;
-  s.dt = 2e-4;
-  s.law = ContactLaw::Hooke;
-  s.parallel_min = 0;
-  s.max_initial_overlap = 0.05;
+  Settings s = team_settings();
   s.track_energy = energy;
   if (energy) s.local_damping = 0.05;  // a range energy too
   Simulation sim(dense_block(false), dense_floor(), table_of(mat), s);
@@ -332,11 +338,7 @@ TEST(Determinism, StepClockMarksEveryStepAndBuildAndChangesNoBit) {
   };
   auto run = [](int threads, bool walls_move, bool clock) {
     omp_set_num_threads(threads);
-    Settings s;
-    s.dt = 2e-4;
-    s.law = ContactLaw::Hooke;
-    s.parallel_min = 0;
-    s.max_initial_overlap = 0.05;
+    Settings s = team_settings();
     s.track_energy = false;
     s.time_steps = clock;
     Simulation sim(dense_block(false), dense_floor(), table_of(hooke_material(2e7, 1e7, 100.0, 50.0, 0.3)), s);
