@@ -71,6 +71,8 @@ def summarise(clock):
         "plain_tail_share": tail / total,  # time beyond the median, of the whole run
         "build_steps": len(with_build),
         "build_step_mean_us": statistics.fmean(with_build) if with_build else 0.0,
+        "build_step_median_us": statistics.median(with_build) if with_build else 0.0,
+        "build_step_max_us": max(with_build) if with_build else 0.0,
         "build_median_us": statistics.median(build_own) if build_own else 0.0,
         "build_step_share": sum(with_build) / total,
     }
@@ -80,7 +82,8 @@ def show(s):
     print(f"  {s['threads']} thread(s): {s['steps']} steps in {s['seconds'] * 1e3:.1f} ms; plain steps "
           f"median {s['plain_median_us']:.1f} us, mean {s['plain_mean_us']:.1f}, p90 {s['plain_p90_us']:.1f}, "
           f"p99 {s['plain_p99_us']:.1f}, max {s['plain_max_us']:.0f}; tail {100 * s['plain_tail_share']:.1f} % "
-          f"of the run; {s['build_steps']} steps with a build, mean {s['build_step_mean_us']:.1f} us "
+          f"of the run; {s['build_steps']} steps with a build, median {s['build_step_median_us']:.1f} us, "
+          f"mean {s['build_step_mean_us']:.1f}, max {s['build_step_max_us']:.0f} "
           f"({100 * s['build_step_share']:.1f} % of the run), builds alone median {s['build_median_us']:.1f} us")
 
 

@@ -35,11 +35,17 @@ std::size_t block_count(std::size_t n) { return (n + Simulation::kBlock - 1) / S
 // another. For the disks at a team share's boundary, whose lines the other core wrote last
 // (pair_pass(): at 5k disks on 2 threads, vCPUs far apart, thread t's hand-off took 4.9k TSC
 // cycles a step without, 3.0k with; bench/RESULTS.md, 2026-12-23 night). A hint only.
+// Line by line from the address of element i0 to that of i1 - 1 (the arrays need not start
+// on a line).
 template <bool Write>
 void prefetch_lines(std::initializer_list<const double*> arrays, std::size_t i0, std::size_t i1) {
-  constexpr std::size_t kLine = 64 / sizeof(double);
-  for (const double* a : arrays)
-    for (std::size_t i = i0 & ~(kLine - 1); i < i1; i += kLine) __builtin_prefetch(a + i, Write ? 1 : 0, 3);
+  constexpr std::uintptr_t kLine = 64;
+  if (i1 <= i0) return;
+  for (const double* a : arrays) {
+    const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(a + i1 - 1);
+    for (std::uintptr_t p = reinterpret_cast<std::uintptr_t>(a + i0) & ~(kLine - 1); p <= last; p += kLine)
+      __builtin_prefetch(reinterpret_cast<const void*>(p), Write ? 1 : 0, 3);
+  }
 }
 
 // Calls body(k) for k = 0 .. n-1: on the OpenMP team when `parallel`, else in a plain loop.
