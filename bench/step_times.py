@@ -42,7 +42,7 @@ def summarise(clock):
     """Times of one run from its step clock [us unless named _s]."""
     starts = clock["step_start_s"]
     if not starts:
-        raise SystemExit("step clock without steps")
+        raise ValueError("no steps in the step clock")
     ends = starts[1:] + [clock["end_s"]]
     builds = [b for b in clock["build_start_s"] if b >= starts[0]]  # not the first forces'
     plain, with_build = [], []
@@ -112,8 +112,13 @@ def main():
 
     if a.files:
         for f in a.files:
+            try:
+                clock = json.loads(f.read_text())
+                s = summarise(clock)
+            except (OSError, ValueError, KeyError, TypeError) as e:
+                raise SystemExit(f"{f}: not a step-clock file from `runout bench --step-times` ({e})")
             print(f)
-            show(summarise(json.loads(f.read_text())))
+            show(s)
         return 0
 
     data = DATA / f"block_{a.size}.data"
