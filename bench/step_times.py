@@ -44,7 +44,7 @@ def summarise(clock):
     if not starts:
         raise ValueError("no steps in the step clock")
     ends = starts[1:] + [clock["end_s"]]
-    builds = [b for b in clock["build_start_s"] if b >= starts[0]]  # not the first forces'
+    builds = [b for b in clock["build_start_s"] if b >= starts[0]]  # not the construction's
     plain, with_build = [], []
     b = 0
     for s, e in zip(starts, ends):

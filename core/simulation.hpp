@@ -71,7 +71,7 @@ struct Settings {
 /// With Settings::time_steps, wall-clock marks [s] (omp_get_wtime) of the steps and the
 /// list builds, in order. Step k ran from step_start_s[k] to step_start_s[k + 1] (the last
 /// to end_s), on whichever thread led it: thread 0 of a team. A build belongs to the step
-/// in whose span it starts; builds before the first step are those of the first forces.
+/// in whose span it starts; a build before the first step is the construction's (Simulation()).
 /// For benchmarks: not part of the state.
 struct StepClock {
   std::vector<double> step_start_s;

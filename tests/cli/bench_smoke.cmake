@@ -43,7 +43,7 @@ if(NOT pause EQUAL 1 OR secp GREATER 0.5)
 endif()
 
 # The step clock (--step-times): one start per timed step, in time order (seconds from the
-# first), one build per list build (the first, for the first forces, before step 0), and the
+# first), one build per list build (the first, the construction's, before step 0), and the
 # same front.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})

@@ -365,7 +365,7 @@ TEST(Determinism, StepClockMarksEveryStepAndBuildAndChangesNoBit) {
       ASSERT_EQ(c.build_end_s.size(), on.rebuilds);
       EXPECT_TRUE(std::is_sorted(c.step_start_s.begin(), c.step_start_s.end()));
       EXPECT_GE(c.end_s, c.step_start_s.back());
-      // Builds in order, each within the run of steps after the first forces' build (the
+      // Builds in order, each within the run of steps after the construction's build (the
       // first one, before step 0).
       EXPECT_LT(c.build_end_s.front(), c.step_start_s.front());
       for (std::size_t b = 0; b < c.build_start_s.size(); ++b) {
