@@ -1049,6 +1049,14 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
               undo();
               undone = true;
             }
+            // The forces added in the step undone: zero, as after a drift. Each thread its
+            // own disks, so that they stay in its core's cache for the next step (zeroed on
+            // thread 0 after the region, thread 1's half went to that core); range c0 of a
+            // thread t > 0 after the region, as thread t - 1 may still be adding to it.
+            const std::size_t z0 = t > 0 ? std::min(range_start(sh.c0 + 1), sh.i1) : sh.i0;
+            std::fill(p_.fx.data() + z0, p_.fx.data() + sh.i1, 0.0);
+            std::fill(p_.fy.data() + z0, p_.fy.data() + sh.i1, 0.0);
+            std::fill(p_.moment.data() + z0, p_.moment.data() + sh.i1, 0.0);
             break;
           }
           double v2_rest = 0.0;  // t > 0: the largest speed of the ranges past c0
@@ -1079,10 +1087,14 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
         }
       }
       stats_.team_steps_undone += undone ? 1 : 0;
-      if (!go) {  // the forces added in the step undone: zero, as after a drift
-        std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
-        std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-        std::fill(p_.moment.begin(), p_.moment.end(), 0.0);
+      if (!go) {  // the rest of the forces of the step undone (above): ranges c0 of threads 1 on
+        for (int u = 1; u < team_size; ++u) {
+          const TeamShare sh = team_share(u, team_size);
+          const std::size_t i1 = std::min(range_start(sh.c0 + 1), sh.i1);
+          std::fill(p_.fx.data() + sh.i0, p_.fx.data() + i1, 0.0);
+          std::fill(p_.fy.data() + sh.i0, p_.fy.data() + i1, 0.0);
+          std::fill(p_.moment.data() + sh.i0, p_.moment.data() + i1, 0.0);
+        }
       }
       max_disp_ = disp_end;
       if (run != nullptr) {
