@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include "core/simulation.hpp"
@@ -160,10 +161,33 @@ void Simulation::rebuild() {
   resize_reusing(sorted, n);
   resize_reusing(old_index, n);
   // Scratch of the re-ordering: the spare, and the previous owners (pairs_.i), idle until
-  // step 3, which reuses them.
-  std::vector<std::uint16_t> scratch16;
-  if (reorder) Particles::size_reorder_scratch(n, spare_f64_, pairs_.i, scratch16);
+  // step 3, which reuses them. The 16-bit one is not initialised: zeroed here on one
+  // thread, the other threads' parts would then be fetched from its core to be written.
+  std::unique_ptr<std::uint16_t[]> scratch16;
+  if (reorder) {
+    Particles::size_reorder_scratch(n, spare_f64_, pairs_.i);
+    scratch16 = std::make_unique_for_overwrite<std::uint16_t[]>(n);
+  }
   const int nreq = ni >= s_.parallel_min ? omp_get_max_threads() : 1;
+  // Each thread's part of that scratch: where it last wrote, so that the lines are in its
+  // core's cache, not another's. The spare is the history of the list before pairs_ and
+  // pairs_.i its owners, written by the threads pair by pair in the list's order; the
+  // disks' rows are in about the same order, so thread t's part starts at the first pair of
+  // its first row, the two doubles one after the other, when every part fits before the
+  // next; else at its first disk (the doubles n apart). Where the scratch lies changes no
+  // value.
+  std::vector<std::size_t> scratch_at(static_cast<std::size_t>(nreq), 0);  // per thread
+  bool scratch_by_pair = reorder && pairs_.row_start.size() == n + 1 && nreq > 1;
+  if (scratch_by_pair) {
+    const std::size_t cap = std::min(spare_f64_.size(), pairs_.i.size());
+    for (int u = 0; u < nreq; ++u) {
+      const std::size_t k0 = n * static_cast<std::size_t>(u) / static_cast<std::size_t>(nreq);
+      const std::size_t k1 = n * static_cast<std::size_t>(u + 1) / static_cast<std::size_t>(nreq);
+      const std::size_t end = u + 1 < nreq ? std::min<std::size_t>(pairs_.row_start[k1], cap) : cap;
+      scratch_at[static_cast<std::size_t>(u)] = pairs_.row_start[k0];
+      scratch_by_pair = scratch_by_pair && pairs_.row_start[k0] + 2 * (k1 - k0) <= end;
+    }
+  }
   std::vector<double> boxes(8 * static_cast<std::size_t>(nreq));  // per thread: x0, x1, y0, y1, 64 B apart
   double xmin = 0.0, ymin = 0.0, xmax = 0.0, ymax = 0.0;
   Grid g;
@@ -223,8 +247,13 @@ void Simulation::rebuild() {
     });
     if (reorder) {
       // After a drift without sleeping (forces_zeroed_), the forces are zero.
-      p_.reorder_part(sorted, spare_f64_.data(), spare_f64_.data() + n, pairs_.i.data(), scratch16.data(),
-                      forces_zeroed_, i0, i1, [&] { build_sync_.arrive_and_wait(nt, [] {}); });
+      const bool by_pair = scratch_by_pair && nt == nreq;
+      const std::size_t at = by_pair ? scratch_at[static_cast<std::size_t>(t)] : i0;
+      double* t0 = spare_f64_.data() + at;
+      double* t1 = by_pair ? t0 + (i1 - i0) : spare_f64_.data() + n + i0;
+      std::uint32_t* t32 = pairs_.i.data() + at;
+      p_.reorder_part(sorted, t0, t1, t32, scratch16.get() + i0, forces_zeroed_, i0, i1,
+                      [&] { build_sync_.arrive_and_wait(nt, [] {}); });
       bin();  // the disks this thread has just copied back
     }
   }

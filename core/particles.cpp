@@ -75,11 +75,9 @@ void Particles::fix(std::size_t i) {
 }
 
 void Particles::size_reorder_scratch(std::size_t n, std::vector<double>& scratch,
-                                     std::vector<std::uint32_t>& scratch32,
-                                     std::vector<std::uint16_t>& scratch16) {
+                                     std::vector<std::uint32_t>& scratch32) {
   if (scratch.size() < 2 * n) scratch.resize(2 * n);
   if (scratch32.size() < n) scratch32.resize(n);
-  scratch16.resize(n);  // 2 bytes per particle
 }
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
@@ -91,14 +89,15 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
 void Particles::reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                         std::vector<std::uint32_t>& scratch32, bool forces_zero) {
   const std::size_t n = order.size();
-  std::vector<std::uint16_t> tmp16;
-  size_reorder_scratch(n, scratch, scratch32, tmp16);
+  std::vector<std::uint16_t> tmp16(n);
+  size_reorder_scratch(n, scratch, scratch32);
 #pragma omp parallel if (n >= 4096)
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-    reorder_part(order, scratch.data(), scratch.data() + n, scratch32.data(), tmp16.data(), forces_zero,
-                 n * t / nt, n * (t + 1) / nt, [] {
+    const std::size_t k0 = n * t / nt;
+    reorder_part(order, scratch.data() + k0, scratch.data() + n + k0, scratch32.data() + k0, tmp16.data() + k0,
+                 forces_zero, k0, n * (t + 1) / nt, [] {
 #pragma omp barrier
                  });
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Particle state as one contiguous array per property (structure of arrays).
 // Disks of unit thickness, PFC2D convention: m = rho*pi*r^2, I = 0.5*m*r^2.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -40,13 +41,13 @@ struct Particles {
 
   /// Sizes the scratch of a re-ordering of n disks: two arrays of doubles in scratch, one
   /// of 32 bits in scratch32 (each grown only when short; rebuild() passes arrays of the
-  /// pair list, ~2.3 n long in dense packings), 16 bits in scratch16.
+  /// pair list, ~2.3 n long in dense packings). The 16-bit one is the caller's (n).
   static void size_reorder_scratch(std::size_t n, std::vector<double>& scratch,
-                                   std::vector<std::uint32_t>& scratch32,
-                                   std::vector<std::uint16_t>& scratch16);
+                                   std::vector<std::uint32_t>& scratch32);
   /// Thread t's part of reorder(): the new indices [k0, k1), called by every thread of a
   /// team inside a parallel region, whose parts cover [0, n). sync() is a barrier of the
-  /// whole team. Scratch: t0 and t1 (doubles), t32 and t16, n each.
+  /// whole team. Scratch of the part: t0 and t1 (doubles), t32 and t16, k1 - k0 each, for
+  /// indices k0 on (so each thread's may lie where that thread wrote last).
   template <class Sync>
   void reorder_part(const std::vector<std::uint32_t>& order, double* t0, double* t1, std::uint32_t* t32,
                     std::uint16_t* t16, bool forces_zero, std::size_t k0, std::size_t k1, Sync&& sync);
@@ -65,7 +66,8 @@ struct Particles {
 };
 
 namespace detail {
-// Applies the permutation to [k0, k1) of a (and b, unless null) through the scratch ta (tb):
+// Applies the permutation to [k0, k1) of a (and b, unless null) through the scratch ta (tb),
+// indexed from k0:
 // copied back, not swapped, so that the arrays keep their capacity and the scratch theirs.
 // The gather, a barrier (a and b are read everywhere), then each thread copies back the
 // indices it gathered, so that each part ends in the cache of the thread that the next
@@ -74,18 +76,19 @@ namespace detail {
 template <class A, class B, class Sync>
 void permute(A* __restrict a, A* __restrict ta, B* __restrict b, B* __restrict tb,
              const std::uint32_t* __restrict o, std::size_t k0, std::size_t k1, Sync& sync) {
+  const std::size_t m = k1 - k0;
+  const std::uint32_t* __restrict ok = o + k0;
   if (b != nullptr) {
-    for (std::size_t k = k0; k < k1; ++k) {
-      ta[k] = a[o[k]];
-      tb[k] = b[o[k]];
+    for (std::size_t k = 0; k < m; ++k) {
+      ta[k] = a[ok[k]];
+      tb[k] = b[ok[k]];
     }
   } else {
-    for (std::size_t k = k0; k < k1; ++k) ta[k] = a[o[k]];
+    for (std::size_t k = 0; k < m; ++k) ta[k] = a[ok[k]];
   }
   sync();
-  for (std::size_t k = k0; k < k1; ++k) a[k] = ta[k];
-  if (b != nullptr)
-    for (std::size_t k = k0; k < k1; ++k) b[k] = tb[k];
+  std::copy(ta, ta + m, a + k0);
+  if (b != nullptr) std::copy(tb, tb + m, b + k0);
 }
 }  // namespace detail
 
