@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,13 @@ JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet
 std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet) {
   const Ranks r = ranks();
   const std::string prefix = r.size > 1 ? fmt::format("[rank {}/{}] ", r.rank, r.size) : "";
+  // No rank writes before every rank has made its list. Callers list from the files there
+  // (`runout map` leaves out a line whose envelopes.csv was made elsewhere: no
+  // transect.json beside it), and a rank that started late once found the envelopes.csv
+  // another rank had just written, before its transect.json, and left that line out: the
+  // lists differed (CI of fcecd1f: job 3 reported to rank 0, which had 3 jobs; reproduced
+  // by holding rank 0 back 300 ms, gone with this barrier).
+  barrier();
   std::vector<JobOutcome> out(jobs.size());
   nlohmann::json mine = nlohmann::json::array();
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -76,7 +84,11 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   for (std::size_t k = 0; k < all.size(); ++k) {
     if (static_cast<int>(k) == r.rank) continue;
     for (const auto& j : nlohmann::json::parse(all[k])) {
-      JobOutcome& o = out.at(j.at("job").get<std::size_t>());
+      const auto i = j.at("job").get<std::size_t>();
+      if (i >= out.size())  // the lists differ: a bug, not bad input
+        throw std::logic_error(fmt::format("rank {} reported job {} of a batch of {} on rank 0: the ranks "
+                                           "listed different jobs", k, i, out.size()));
+      JobOutcome& o = out[i];
       o.ok = j.at("ok");
       o.reused = j.at("reused");
       o.wall_s = j.at("wall_s");

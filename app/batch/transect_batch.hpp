@@ -33,7 +33,8 @@ struct JobOutcome {
   std::string error;    ///< why not ok
 };
 
-/// Runs the jobs this rank owns, then waits for every rank. Returns on rank 0 the outcome of
+/// Waits until every rank has its list (which may have been made from the files there),
+/// runs the jobs this rank owns, then waits for every rank. Returns on rank 0 the outcome of
 /// every job (in job order), on the other ranks only their own (the rest default: not ok).
 /// `quiet` drops the progress lines (stage changes and a line every 10 s, on stderr, prefixed
 /// with the rank when there are several).
