@@ -873,6 +873,11 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       undo_.vy.resize(snt * StepUndo::kDisks);
       undo_.w.resize(snt * StepUndo::kDisks);
       const bool wall_roll = !wc_.hist_r.empty();
+      auto zero_forces = [this](std::size_t i0, std::size_t i1) {  // of disks [i0, i1)
+        std::fill(p_.fx.data() + i0, p_.fx.data() + i1, 0.0);
+        std::fill(p_.fy.data() + i0, p_.fy.data() + i1, 0.0);
+        std::fill(p_.moment.data() + i0, p_.moment.data() + i1, 0.0);
+      };
       undo_.wht.resize(snt * StepUndo::kWalls);
       undo_.wtouch.resize(snt * StepUndo::kWalls);
       if (wall_roll) undo_.whr.resize(snt * StepUndo::kWalls);
@@ -1053,10 +1058,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
             // own disks, so that they stay in its core's cache for the next step (zeroed on
             // thread 0 after the region, thread 1's half went to that core); range c0 of a
             // thread t > 0 after the region, as thread t - 1 may still be adding to it.
-            const std::size_t z0 = t > 0 ? std::min(range_start(sh.c0 + 1), sh.i1) : sh.i0;
-            std::fill(p_.fx.data() + z0, p_.fx.data() + sh.i1, 0.0);
-            std::fill(p_.fy.data() + z0, p_.fy.data() + sh.i1, 0.0);
-            std::fill(p_.moment.data() + z0, p_.moment.data() + sh.i1, 0.0);
+            zero_forces(t > 0 ? std::min(range_start(sh.c0 + 1), sh.i1) : sh.i0, sh.i1);
             break;
           }
           double v2_rest = 0.0;  // t > 0: the largest speed of the ranges past c0
@@ -1090,10 +1092,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       if (!go) {  // the rest of the forces of the step undone (above): ranges c0 of threads 1 on
         for (int u = 1; u < team_size; ++u) {
           const TeamShare sh = team_share(u, team_size);
-          const std::size_t i1 = std::min(range_start(sh.c0 + 1), sh.i1);
-          std::fill(p_.fx.data() + sh.i0, p_.fx.data() + i1, 0.0);
-          std::fill(p_.fy.data() + sh.i0, p_.fy.data() + i1, 0.0);
-          std::fill(p_.moment.data() + sh.i0, p_.moment.data() + i1, 0.0);
+          zero_forces(sh.i0, std::min(range_start(sh.c0 + 1), sh.i1));
         }
       }
       max_disp_ = disp_end;
