@@ -1,7 +1,7 @@
 #include "app/batch/transect_batch.hpp"
 
 #include <chrono>
-#include <iostream>
+#include <cstdio>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,6 +16,8 @@ namespace runout::batch {
 
 namespace {
 
+// Each message is one line in one write (fmt::print), not several: the ranks of an MPI job
+// share stderr, and with one write per piece their lines were interleaved mid-line.
 JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet) {
   JobOutcome out;
   out.ran_here = true;
@@ -23,11 +25,11 @@ JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet
   try {
     nlohmann::json done;
     if (run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done)) {
-      if (!quiet) std::cerr << head << ": finished earlier with the same inputs, reused\n";
+      if (!quiet) fmt::print(stderr, "{}: finished earlier with the same inputs, reused\n", head);
       out.ok = out.reused = true;
       return out;
     }
-    if (!quiet) std::cerr << head << ": not simulated yet (or with other inputs): running it\n";
+    if (!quiet) fmt::print(stderr, "{}: not simulated yet (or with other inputs): running it\n", head);
     app::make_output_dir(job.dir);
     run::RunControl rc;
     rc.resume = true;  // a checkpoint with the same inputs is continued
@@ -36,9 +38,9 @@ JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet
       if (quiet) return;
       const auto now = std::chrono::steady_clock::now();
       if (p.stage != "running") {
-        std::cerr << head << ": " << p.stage << "\n";
+        fmt::print(stderr, "{}: {}\n", head, p.stage);
       } else if (std::chrono::duration<double>(now - last).count() >= 10.0) {
-        std::cerr << fmt::format("{}: t = {:.1f} of {:.0f} s\n", head, p.t_s, p.duration_s);
+        fmt::print(stderr, "{}: t = {:.1f} of {:.0f} s\n", head, p.t_s, p.duration_s);
         last = now;
       }
     };
@@ -49,11 +51,11 @@ JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet
     out.ok = true;
     out.wall_s = r.wall_s;
     if (!quiet)
-      std::cerr << fmt::format("{}: {} particles, {:.1f} s simulated ({}), {:.1f} s wall\n", head,
-                               r.slope.particles.size(), r.simulated_s, r.stop_reason, r.wall_s);
+      fmt::print(stderr, "{}: {} particles, {:.1f} s simulated ({}), {:.1f} s wall\n", head,
+                 r.slope.particles.size(), r.simulated_s, r.stop_reason, r.wall_s);
   } catch (const std::exception& e) {
     out.error = e.what();
-    std::cerr << "runout: " << head << " failed: " << e.what() << "\n";
+    fmt::print(stderr, "runout: {} failed: {}\n", head, e.what());
   }
   return out;
 }
