@@ -122,6 +122,11 @@ EnsureTransectResults existing_results(const fs::path& dir, const std::string& s
       throw std::runtime_error("transect '" + id + "': no results: " + f.string() +
                                " does not exist; `runout run " + scenario + " --out " +
                                dir.string() + "` makes it");
+    if (run::outputs_incomplete(dir / id))
+      throw std::runtime_error("transect '" + id + "': results incomplete: " +
+                               (dir / id / run::kOutputsIncomplete).string() +
+                               " is there (its run stopped while writing its outputs); `runout run " +
+                               scenario + " --out " + dir.string() + " --resume` runs it again");
     return f;
   };
 }
@@ -483,8 +488,11 @@ int run_map_batch(const BatchArgs& args) {
   for (const auto& l : setup.lines) {
     const fs::path d = dir / l.id;
     std::error_code ec;
-    const bool given = fs::exists(d / "envelopes.csv", ec) && !fs::exists(d / "transect.json", ec);
-    if (!given) jobs.push_back({l.id, base, input_of(l.id), d});  // made elsewhere: used as is
+    // Made elsewhere (used as is): an envelopes.csv with no transect.json, unless a run of
+    // this tool stopped while writing it (run::kOutputsIncomplete).
+    const bool given = fs::exists(d / "envelopes.csv", ec) && !fs::exists(d / "transect.json", ec) &&
+                       !run::outputs_incomplete(d);
+    if (!given) jobs.push_back({l.id, base, input_of(l.id), d});
   }
   for (std::size_t m = 0; m < members.size(); ++m)
     for (const auto& l : setup.lines) {

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -420,6 +421,11 @@ void write_xdmf(const TransectRun& r, const std::filesystem::path& path, const s
 nlohmann::json write_transect_outputs(const scenario::Scenario& sc, const TransectRun& r,
                                       const std::filesystem::path& dir) {
   app::make_output_dir(dir);
+  // Left in place if a write below fails or the process is stopped (run_transect.hpp).
+  app::write_atomically(dir / kOutputsIncomplete, [](std::ostream& f) {
+    f << "runout was writing this transect's outputs and did not finish; transect.json marks "
+         "a finished transect. `runout run --resume` or `runout map` runs it again.\n";
+  });
   write_envelopes_csv(sc, r, dir / "envelopes.csv");
   write_series_csv(r, dir / "series.csv");
   const Fields want(sc.output.fields);
@@ -431,6 +437,9 @@ nlohmann::json write_transect_outputs(const scenario::Scenario& sc, const Transe
   j["files"] = {"envelopes.csv", "series.csv", "run.h5", "run.xdmf"};
   for (const std::string& name : figures) j["files"].push_back(name);
   app::write_atomically(dir / "transect.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  std::error_code ec;  // finished: transect.json says so
+  if (std::filesystem::remove(dir / kOutputsIncomplete, ec); ec)
+    throw std::runtime_error((dir / kOutputsIncomplete).string() + ": cannot remove: " + ec.message());
   return j;
 }
 

@@ -4,7 +4,8 @@
 //   series.csv      time series of energy, front, speed and counts
 //   run.h5          snapshots, series, envelopes, ground (HDF5), and run.xdmf for ParaView
 //   transect.json   this transect's summary: settling, trigger, runout, markers, provenance
-// and the figures (app/io/run_figures.hpp). Everything is written atomically.
+// and the figures (app/io/run_figures.hpp). Everything is written atomically, between the
+// writing of outputs.incomplete and its removal (run::kOutputsIncomplete).
 #include <filesystem>
 
 #include <nlohmann/json.hpp>

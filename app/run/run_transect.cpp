@@ -71,6 +71,11 @@ bool finished_with(const std::filesystem::path& dir, const std::string& digest,
   return transect.value("digest", "") == digest;
 }
 
+bool outputs_incomplete(const std::filesystem::path& dir) {
+  std::error_code ec;
+  return std::filesystem::exists(dir / kOutputsIncomplete, ec);
+}
+
 std::string run_digest(const scenario::Scenario& sc, const std::string& transect_id) {
   nlohmann::json j = sc.resolved;
   // Options that do not change the numbers: where results go, limits, thread count (results

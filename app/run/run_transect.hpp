@@ -73,6 +73,15 @@ std::string run_digest(const scenario::Scenario& sc, const std::string& transect
 bool finished_with(const std::filesystem::path& dir, const std::string& digest,
                    nlohmann::json& transect);
 
+/// The file that write_transect_outputs() puts in a transect folder before its first output
+/// and removes after transect.json: where it is left, a run stopped while writing (killed, or
+/// a full disk), and the envelopes.csv there is this tool's, unfinished, not one made by
+/// another tool (which `runout map` would use as it is).
+inline constexpr const char* kOutputsIncomplete = "outputs.incomplete";
+
+/// `dir` holds kOutputsIncomplete.
+bool outputs_incomplete(const std::filesystem::path& dir);
+
 /// Runs one transect; `dir` is its own folder (checkpoint.h5 lives there). Throws on bad
 /// input (the message names the scenario and transect) or a kernel refusal.
 TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& input,

@@ -81,6 +81,14 @@ add_test(NAME cli.study_speed_against_error
 set_tests_properties(cli.study_speed_against_error PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "bad --vary refused")
 
+# Which transect folders `runout map` reuses, runs again or takes as given.
+add_test(NAME cli.map_reruns_a_stopped_transect_and_reuses_the_rest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_reuse.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_map.toml ${CMAKE_CURRENT_BINARY_DIR}/map_reuse)
+set_tests_properties(cli.map_reruns_a_stopped_transect_and_reuses_the_rest PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "given used as is"
+                     TIMEOUT 300)
+
 # `mpirun -np 2 runout map` against the serial run: identical rasters and envelopes (only
 # when the build has MPI and CMake found mpiexec).
 if(RUNOUT_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

@@ -47,6 +47,7 @@ check() {
   while IFS= read -r f; do
     local rel=${f#"$dir"/} r="$ref/${f#"$dir"/}"
     [[ $rel == *.json ]] && continue
+    [[ $(basename "$rel") == outputs.incomplete ]] && continue  # the mark of a stopped run: below
     [[ -f $r ]] || fail "$name: $rel exists but the reference run has no such file"
     case $rel in
       *.h5)
@@ -73,6 +74,10 @@ for kib in 4 100 150; do
   limited "$kib" "$d.err" "$runout" run "$out/tiny_run.toml" --out "$d" --threads 1 --quiet || rc=$?
   check "run" "$out/run_ref" "$d" "$kib" "$d.err" "$rc"
   [[ ! -e $d/tiny/transect.json ]] || fail "run ($kib KiB): transect.json, the mark of a finished transect, was written"
+  # The outputs it did write are marked as a stopped run's, so that `runout map` runs the
+  # transect again instead of taking its envelopes.csv as made by another tool.
+  [[ -f $d/tiny/outputs.incomplete ]] || fail "run ($kib KiB): no outputs.incomplete beside the partial outputs"
+  [[ ! -e $out/run_ref/tiny/outputs.incomplete ]] || fail "the complete run left outputs.incomplete"
   # summary.json (small: it gets through) is complete and reports the failure, no result.
   [[ -f $d/summary.json ]] || fail "run ($kib KiB): no summary.json reporting the failure"
   grep -q '"transects": \[\]' "$d/summary.json" || fail "run ($kib KiB): summary.json lists a result"
