@@ -101,9 +101,8 @@ TEST(Determinism, RepeatAndThreadCountGiveIdenticalNumbers) {
 // thread). Either way the thread count changes nothing, bit for bit.
 // One step at a time (one_by_one), or all in one run(): run() keeps the team's region
 // open from one list rebuild to the next (Simulation::pair_pass<.., Drift>).
-// The block's 60 x 40 disks of radius 0.5 m, stored in row order or scrambled.
-static Particles dense_block(bool scrambled) {
-  const int nx = 60, ny = 40;
+// The block's nx x ny (60 x 40) disks of radius 0.5 m, stored in row order or scrambled.
+static Particles dense_block(bool scrambled, int nx = 60, int ny = 40) {
   std::vector<int> order(nx * ny);
   for (int k = 0; k < nx * ny; ++k) order[k] = scrambled ? (k * 1031) % (nx * ny) : k;  // 1031 prime
   Particles p;
@@ -319,6 +318,51 @@ void check_skewed_steps(bool energy) {
 }  // namespace
 
 TEST(Determinism, SkewedTeamStepsGiveTheSameNumbersOnAnyThreadCount) { check_skewed_steps(false); }
+
+// A thread whose whole share fits in its room for copies (Simulation::StepUndo: 1024 pairs,
+// 512 disks) can run its last chunk of a step, which adds forces to the next thread's first
+// range, before it knows that step's rebuild test. If the test asks for a rebuild, those
+// forces are zeroed after the region (pair_pass(): they may be added after the next thread
+// zeroed its own disks). On 2 threads it never happens (thread 0's last chunk waits for thread 1's
+// drift, and then thread 0 knows the test), nor in the scene above (28 chunks: shares of 7-10,
+// more than the room). It needs 3 or more threads and shares of at most 4 one-block chunks:
+// here 1000 disks, ~2800 pairs, 12 chunks. With that zeroing removed, 3 or 4 threads differed
+// from 1 in each of 10 runs of this test; with it, in none of 6. Bit for bit against 1 thread,
+// 3 runs on each count (whether a step is undone depends on the timing).
+TEST(Determinism, SkewedTeamStepsWithSharesInsideTheRoomForCopies) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Material mat = hooke_material(2e7, 1e7, 100.0, 50.0, 0.3);
+    mat.rr_fric = 0.05;
+    mat.kroll = 1e7;
+    Simulation sim(dense_block(false, 40, 25), dense_floor(), table_of(mat), team_settings());
+    sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
+    sim.run(1500);
+    SkewedOut o;
+    o.s = state_by_id(sim.particles());
+    o.rebuilds = sim.stats().rebuilds;
+    o.undone = sim.stats().team_steps_undone;
+    const Final f = final_of(sim);  // restores the thread count
+    // One block a chunk, 12 at most: 4 a thread on 3 threads, within the room.
+    EXPECT_EQ(f.chunk_blocks, 1);
+    EXPECT_GE(f.pair_blocks, 8u);   // a team of 4 needs 2 chunks a thread
+    EXPECT_LE(f.pair_blocks, 12u);
+    return o;
+  };
+  const SkewedOut a = run(1);
+  EXPECT_GE(a.rebuilds, 10u);
+  std::uint64_t undone = 0;
+  for (int threads : {3, 4})
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const SkewedOut b = run(threads);
+      EXPECT_EQ(a.rebuilds, b.rebuilds);
+      EXPECT_EQ(a.s, b.s) << threads << " threads differ from 1 (run " << attempt + 1 << ")";
+      undone += b.undone;
+      std::printf("[ measured ] %d threads: %llu of %llu rebuilds with a step undone\n", threads,
+                  static_cast<unsigned long long>(b.undone), static_cast<unsigned long long>(b.rebuilds));
+    }
+  EXPECT_GT(undone, 0u) << "no step was undone on 3 or 4 threads: the test did not test the undoing";
+}
 
 // With the energy bookkeeping on, each step's sums (the pair blocks' and the ranges'
 // dissipation, the wall work) are kept by step modulo 3 and added in step order: the
