@@ -201,9 +201,23 @@ std::vector<Transect> sample_transects(const std::string& raster_path,
     const std::string who = lines_path + ": line '" + t.name + "'";
     const OGRGeometry* g = feat->GetGeometryRef();
     if (!g || g->IsEmpty()) throw ProfileError(who + " is empty");
-    if (wkbFlatten(g->getGeometryType()) != wkbLineString)
-      throw ProfileError(who + " is a " + g->getGeometryName() + "; need a LINESTRING");
-    const OGRLineString* ls = g->toLineString();
+    // A MULTILINESTRING of one part is that line: a layer declared multi-part holds its
+    // single lines that way.
+    const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+    const OGRLineString* ls = nullptr;
+    if (type == wkbLineString) {
+      ls = g->toLineString();
+    } else if (type == wkbMultiLineString) {
+      const OGRMultiLineString* parts = g->toMultiLineString();
+      if (parts->getNumGeometries() != 1)
+        throw ProfileError(who + " is a MULTILINESTRING of " + std::to_string(parts->getNumGeometries()) +
+                           " parts; a transect is one line: make each part a feature of its own "
+                           "(QGIS: Vector > Geometry Tools > Multipart to Singleparts)");
+      ls = parts->getGeometryRef(0);
+    } else {
+      throw ProfileError(who + " is a " + g->getGeometryName() +
+                         "; need a LINESTRING (or a MULTILINESTRING of one part)");
+    }
     if (ls->getNumPoints() < 2) throw ProfileError(who + " has fewer than 2 vertices");
     if (!ls->IsSimple())
       throw ProfileError(who + " crosses itself; a transect must be a simple line (split or redraw it)");

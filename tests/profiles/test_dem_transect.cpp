@@ -101,6 +101,29 @@ class DemTransect : public ::testing::Test {
     return path(name);
   }
 
+  // Writes one feature `label` as a MULTILINESTRING of `parts` (EPSG:32643) to a GeoPackage.
+  std::string write_multiline(const std::string& name, const std::string& label,
+                              const std::vector<std::vector<std::pair<double, double>>>& parts) const {
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
+    GDALDatasetUniquePtr ds(drv->Create(path(name).c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    OGRSpatialReference utm;
+    utm.importFromEPSG(32643);
+    OGRLayer* layer = ds->CreateLayer("transects", &utm, wkbMultiLineString, nullptr);
+    OGRFieldDefn field("name", OFTString);
+    layer->CreateField(&field);
+    OGRFeature f(layer->GetLayerDefn());
+    f.SetField("name", label.c_str());
+    OGRMultiLineString ml;
+    for (const auto& pts : parts) {
+      OGRLineString ls;
+      for (auto [x, y] : pts) ls.addPoint(x, y);
+      ml.addGeometry(&ls);
+    }
+    f.SetGeometry(&ml);
+    EXPECT_EQ(layer->CreateFeature(&f), OGRERR_NONE);
+    return path(name);
+  }
+
   std::string error_of(const std::string& dem, const std::string& lines) const {
     try {
       rp::sample_transects(dem, lines, {});
@@ -181,6 +204,24 @@ TEST_F(DemTransect, NodataAlongTheLineIsAnError) {
       error_of(write_dem("nd.tif", true, 60, 15), write_lines("l.gpkg", 32643, {{"row", l}}));
   EXPECT_NE(m.find("nodata"), std::string::npos) << m;
   EXPECT_NE(m.find("(60, 15)"), std::string::npos) << m;
+}
+
+// A layer declared multi-part holds its single lines as MULTILINESTRINGs of one part: such a
+// line is sampled as that line (the same 1 mm check); one of two parts is refused by name.
+TEST_F(DemTransect, MultiLineOfOnePartIsThatLine) {
+  const std::string dem = write_dem("dem.tif", true);
+  const auto ts = rp::sample_transects(dem, write_multiline("m1.gpkg", "single", {kBent}), {});
+  ASSERT_EQ(ts.size(), 1u);
+  EXPECT_EQ(ts[0].name, "single");
+  check_reproduces_surface(ts[0], 1.0, kBent);
+}
+
+TEST_F(DemTransect, MultiLineOfTwoPartsIsAnError) {
+  const std::string m =
+      error_of(write_dem("dem.tif", true), write_multiline("m2.gpkg", "pair", {kStraight, kBent}));
+  EXPECT_NE(m.find("'pair'"), std::string::npos) << m;
+  EXPECT_NE(m.find("of 2 parts"), std::string::npos) << m;
+  EXPECT_NE(m.find("Multipart to Singleparts"), std::string::npos) << m;
 }
 
 TEST_F(DemTransect, EmptyLineIsAnError) {
