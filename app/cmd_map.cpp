@@ -70,6 +70,7 @@ struct MappedLine {
 // Re-samples the scenario's DEM transects; CSV-only transects are reported and skipped.
 std::vector<MappedLine> map_lines(const scenario::Scenario& sc, nlohmann::json& skipped) {
   std::vector<MappedLine> out;
+  std::vector<std::string> origins;  // of out[k], for require_unique_transect_ids()
   for (const auto& t : sc.transects) {
     if (!t.dem || !t.lines) {
       const std::string why = "a CSV profile (" + (t.csv ? t.csv->string() : std::string("?")) +
@@ -82,28 +83,19 @@ std::vector<MappedLine> map_lines(const scenario::Scenario& sc, nlohmann::json& 
     opt.spacing_m = t.spacing_m;
     std::vector<profiles::Transect> lines =
         profiles::sample_transects(t.dem->string(), t.lines->string(), opt);
+    auto add = [&](profiles::Transect& l, bool several) {
+      origins.push_back(line_origin(t.id, l.name, t.lines->string()));
+      out.push_back({map_transect_id(t.id, l.name, several), std::move(l), *t.dem});
+    };
     if (!t.line_name.empty()) {
-      std::string names;
-      for (auto& l : lines) {
-        if (l.name == t.line_name) {
-          out.push_back({map_transect_id(t.id, l.name, false), std::move(l), *t.dem});
-          names.clear();
-          break;
-        }
-        names += (names.empty() ? "" : ", ") + ("'" + l.name + "'");
-      }
-      if (!names.empty())
-        throw std::runtime_error(sc.file.string() + ": transect '" + t.id + "': line_name '" +
-                                 t.line_name + "' is not a line of " + t.lines->string() +
-                                 "; its lines are " + names);
+      add(lines[line_named(lines, t.line_name, sc.file.string(), t.id, t.lines->string())], false);
       continue;
     }
-    const bool several = lines.size() > 1;
-    for (auto& l : lines) {
-      const std::string id = map_transect_id(t.id, l.name, several);
-      out.push_back({id, std::move(l), *t.dem});
-    }
+    for (auto& l : lines) add(l, lines.size() > 1);
   }
+  std::vector<std::string> ids;
+  for (const auto& m : out) ids.push_back(m.id);
+  require_unique_transect_ids(ids, origins, sc.file.string());
   return out;
 }
 
@@ -112,6 +104,23 @@ std::vector<MappedLine> map_lines(const scenario::Scenario& sc, nlohmann::json& 
 std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
                             bool several_lines) {
   return several_lines ? transect_id + "_" + sanitise(line_name) : transect_id;
+}
+
+void require_unique_transect_ids(const std::vector<std::string>& ids,
+                                 const std::vector<std::string>& origins,
+                                 const std::string& scenario_file) {
+  for (std::size_t a = 0; a < ids.size(); ++a)
+    for (std::size_t b = a + 1; b < ids.size(); ++b)
+      if (ids[a] == ids[b])
+        throw std::runtime_error(
+            scenario_file + ": " + origins[a] + " and " + origins[b] + " both have the transect id '" +
+            ids[a] + "', so their results would go to one folder; rename one of them (a line's "
+            "name is used with every character but letters, digits, '-' and '_' replaced by '_')");
+}
+
+std::string line_origin(const std::string& transect_id, const std::string& line_name,
+                        const std::string& lines_file) {
+  return "line '" + line_name + "' of " + lines_file + " (transect '" + transect_id + "')";
 }
 
 EnsureTransectResults existing_results(const fs::path& dir, const std::string& scenario) {
@@ -150,12 +159,7 @@ MapSetup prepare_map(const scenario::Scenario& sc, nlohmann::json& skipped) {
   if (lines.empty())
     throw std::runtime_error(sc.file.string() + ": no transect with dem + lines, so nothing to "
                              "map (CSV profiles have no map position)");
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (lines[i].id == lines[k].id)
-        throw std::runtime_error(sc.file.string() + ": two mapped lines get the id '" +
-                                 lines[i].id + "' ('" + lines[k].line.name + "' and '" +
-                                 lines[i].line.name + "'); rename a line or a transect");
+  // (map_lines() refused two lines with one id.)
   for (const auto& l : lines)
     if (fs::weakly_canonical(l.dem) != fs::weakly_canonical(lines.front().dem))
       throw std::runtime_error(sc.file.string() + ": transects '" + lines.front().id + "' and '" +

@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace runout::app {
 
@@ -31,6 +33,24 @@ EnsureTransectResults existing_results(const std::filesystem::path& dir,
 std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
                             bool several_lines);
 
+/// Throws a std::runtime_error naming the scenario file, both origins and the id if two
+/// transects have the same id: their results would go to the same folder (DIR/<id>).
+/// `origins[k]` says where `ids[k]` comes from ("transect 'x'", "line 'a' of FILE ...").
+void require_unique_transect_ids(const std::vector<std::string>& ids,
+                                 const std::vector<std::string>& origins,
+                                 const std::string& scenario_file);
+
+/// "line 'NAME' of FILE (transect 'ID')", an origin for require_unique_transect_ids().
+std::string line_origin(const std::string& transect_id, const std::string& line_name,
+                        const std::string& lines_file);
+
+/// The one line of `lines` named `name`: throws a std::runtime_error naming the scenario
+/// file, the transect and the lines file if none or several have that name.
+template <class Line>
+std::size_t line_named(const std::vector<Line>& lines, const std::string& name,
+                       const std::string& scenario_file, const std::string& transect_id,
+                       const std::string& lines_file);
+
 /// Runs the map step; prints one line per file written and per skipped transect. Throws
 /// (scenario::ScenarioError, maps::MapError, profiles::ProfileError, std::runtime_error)
 /// with a message naming the file on bad input; nothing is left half-written.
@@ -38,5 +58,24 @@ int run_map(const MapArgs& args, const EnsureTransectResults& ensure);
 
 /// `runout map`.
 void add_map_command(CLI::App& app);
+
+template <class Line>
+std::size_t line_named(const std::vector<Line>& lines, const std::string& name,
+                       const std::string& scenario_file, const std::string& transect_id,
+                       const std::string& lines_file) {
+  std::size_t found = lines.size(), count = 0;
+  std::string names;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k].name == name && count++ == 0) found = k;
+    names += (names.empty() ? "" : ", ") + ("'" + lines[k].name + "'");
+  }
+  const std::string head = scenario_file + ": transect '" + transect_id + "': line_name = \"" + name + "\"";
+  if (count == 0)
+    throw std::runtime_error(head + " is not a line of " + lines_file + "; its lines are " + names);
+  if (count > 1)
+    throw std::runtime_error(head + " names " + std::to_string(count) + " lines of " + lines_file +
+                             "; valid: a name that one line has (rename the others)");
+  return found;
+}
 
 }  // namespace runout::app

@@ -10,9 +10,11 @@ namespace runout::run {
 
 std::vector<TransectInput> load_transects(const scenario::Scenario& sc) {
   std::vector<TransectInput> out;
+  std::vector<std::string> origins;  // of out[k], for app::require_unique_transect_ids()
   for (const scenario::Transect& t : sc.transects) {
     if (t.csv) {
       out.push_back({t.id, profiles::read_profile_csv(t.csv->string()), std::nullopt});
+      origins.push_back("transect '" + t.id + "' (" + t.csv->string() + ")");
       continue;
     }
     if (!t.dem || !t.lines)
@@ -23,23 +25,23 @@ std::vector<TransectInput> load_transects(const scenario::Scenario& sc) {
     std::vector<profiles::Transect> lines =
         profiles::sample_transects(t.dem->string(), t.lines->string(), to);
     std::vector<profiles::Transect> chosen;
-    for (auto& l : lines)
-      if (t.line_name.empty() || l.name == t.line_name) chosen.push_back(std::move(l));
-    if (chosen.empty()) {
-      std::string names;
-      for (const auto& l : lines) names += (names.empty() ? "" : ", ") + l.name;
-      throw std::runtime_error(fmt::format("{}: transect '{}': line_name = \"{}\" is not in {}; "
-                                           "valid: {}", sc.file.string(), t.id, t.line_name,
-                                           t.lines->string(), names));
-    }
+    if (!t.line_name.empty())
+      chosen.push_back(std::move(
+          lines[app::line_named(lines, t.line_name, sc.file.string(), t.id, t.lines->string())]));
+    else
+      chosen = std::move(lines);
     for (auto& l : chosen) {
       TransectInput in;
-      in.id = app::map_transect_id(t.id, l.name, t.line_name.empty() && lines.size() > 1);
+      in.id = app::map_transect_id(t.id, l.name, t.line_name.empty() && chosen.size() > 1);
       in.profile = l.to_profile(t.dem->string());
+      origins.push_back(app::line_origin(t.id, l.name, t.lines->string()));
       in.map_line = std::move(l);
       out.push_back(std::move(in));
     }
   }
+  std::vector<std::string> ids;
+  for (const auto& in : out) ids.push_back(in.id);
+  app::require_unique_transect_ids(ids, origins, sc.file.string());
   return out;
 }
 

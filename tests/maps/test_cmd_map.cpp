@@ -89,8 +89,10 @@ class MapCommand : public MapStepTest {
     write_envelope("east", 0.5);
   }
 
-  // Two north-south lines, 60 m apart, drawn from north to south (stations grow south).
-  void write_lines() const {
+  // North-south lines (by default west and east, 60 m apart), drawn from north to south
+  // (stations grow south).
+  void write_lines(const std::vector<std::pair<std::string, double>>& lines = {{"west", 60.0},
+                                                                               {"east", 120.0}}) const {
     GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
     GDALDatasetUniquePtr ds(
         drv->Create(path("lines.gpkg").c_str(), 0, 0, 0, GDT_Unknown, nullptr));
@@ -99,9 +101,9 @@ class MapCommand : public MapStepTest {
     OGRLayer* layer = ds->CreateLayer("lines", &srs, wkbLineString, nullptr);
     OGRFieldDefn field("name", OFTString);
     layer->CreateField(&field);
-    for (const auto& [name, x] : {std::pair{"west", 60.0}, std::pair{"east", 120.0}}) {
+    for (const auto& [name, x] : lines) {
       OGRFeature f(layer->GetLayerDefn());
-      f.SetField("name", name);
+      f.SetField("name", name.c_str());
       OGRLineString ls;
       ls.addPoint(kX0 + x, kY0 - 20.0);
       ls.addPoint(kX0 + x, kY0 - 180.0);
@@ -207,6 +209,68 @@ TEST_F(MapCommand, WritesTheMapsOnTheDemGrid) {
   EXPECT_NEAR(f->GetFieldAsDouble("tan_reach"), 0.3, 1e-12);  // the DEM's 0.3 slope
   EXPECT_NEAR(f->GetFieldAsDouble("arrival_s_village"), 10.0, 1e-12);  // t = 0.1 s per m
   EXPECT_NE(slurp(path("out") / "map.json").find("\"assessed_cells\""), std::string::npos);
+}
+
+// Two transects with one id would write to one result folder (DIR/<id>): refused, by
+// `runout map` and by `runout run`, naming both. Here, a layer read whole whose line names
+// become the same id ("a b" and "a_b": "all_a_b"), and a CSV transect with the id a line
+// gets ("all_c").
+TEST_F(MapCommand, TransectsWithOneIdAreRefused) {
+  write_lines({{"a b", 60.0}, {"a_b", 120.0}, {"c", 90.0}});
+  const std::string one_layer = R"([site]
+name = "synthetic"
+crs = "EPSG:32643"
+[[transects]]
+id = "all"
+dem = "dem.tif"
+lines = "lines.gpkg"
+spacing_m = 2.0
+[[transects]]
+id = "CSV_ID"
+csv = "p.csv"
+[materials.soil]
+dmin_m = 0.1
+dmax_m = 0.2
+[slope]
+material = "soil"
+source_from_m = 0.0
+source_to_m = 10.0
+soil_thickness_m = 1.0
+erodible_bed_m = 0.0
+lateral_convergence = 1.0
+)";
+  auto with_csv_id = [&](const std::string& id) {
+    std::string t = one_layer;
+    t.replace(t.find("CSV_ID"), 6, id);
+    return t;
+  };
+  const std::string lines = path("lines.gpkg").string();
+  std::ofstream(path("s.toml")) << with_csv_id("section");
+  for (const char* cmd : {"map", "run"}) {
+    std::string out, err;
+    EXPECT_NE(run(std::string(cmd) + " " + q(path("s.toml")) + " --out " + q(path(std::string("o_") + cmd)), dir_, out, err), 0) << cmd;
+    EXPECT_NE(err.find("line 'a b' of " + lines + " (transect 'all') and line 'a_b' of " + lines +
+                       " (transect 'all') both have the transect id 'all_a_b'"), std::string::npos)
+        << cmd << ": " << err;
+  }
+  write_lines({{"a", 60.0}, {"c", 120.0}});
+  std::ofstream(path("s.toml")) << with_csv_id("all_c");
+  std::string out, err;
+  EXPECT_NE(run("run " + q(path("s.toml")) + " --out " + q(path("o_csv")), dir_, out, err), 0);
+  EXPECT_NE(err.find("line 'c' of " + lines + " (transect 'all') and transect 'all_c' (" +
+                     path("p.csv").string() + ") both have the transect id 'all_c'"), std::string::npos)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(path("o_csv") / "all_c"));
+}
+
+// line_name must pick one line: two lines of that name are refused.
+TEST_F(MapCommand, LineNameOfTwoLinesIsRefused) {
+  write_lines({{"west", 60.0}, {"west", 120.0}, {"east", 90.0}});
+  std::string out, err;
+  EXPECT_NE(run_map(out, err), 0);
+  EXPECT_NE(err.find("transect 'west': line_name = \"west\" names 2 lines of " +
+                     path("lines.gpkg").string()), std::string::npos) << err;
+  EXPECT_TRUE(tifs(path("out")).empty());  // nothing written
 }
 
 TEST_F(MapCommand, MissingTransectIsNamedWithTheCommandThatMakesIt) {
