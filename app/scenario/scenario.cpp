@@ -109,6 +109,16 @@ Site read_site(const SectionValues& sv, Checker& c) {
 Transect read_transect(const SectionValues& sv, Checker& c) {
   Transect t{sv.text("id"), opt_path(sv, "csv"), opt_path(sv, "dem"), opt_path(sv, "lines"),
              sv.text("line_name"), sv.number("spacing_m")};
+  // The id names the transect's result folder, DIR/<id>: a plain name, so that no id
+  // reaches outside DIR ("../x"), into a subfolder ("a/b") or DIR itself ("").
+  const bool plain = !t.id.empty() && t.id.front() != '.' &&
+                     std::all_of(t.id.begin(), t.id.end(), [](char ch) {
+                       return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+                     });
+  if (sv.ok("id") && !plain)
+    c.at(sv, "id", fmt::format("{}.id = \"{}\": not a plain name; valid: letters, digits, '-', "
+                               "'_' and '.', not first (it names the result folder DIR/<id>)",
+                               sv.path(), t.id));
   const bool csv = sv.given("csv"), dem = sv.given("dem"), lines = sv.given("lines");
   if (csv && (dem || lines))
     c.at(sv, "csv", fmt::format("{}: give either csv, or dem + lines, not both", sv.path()));

@@ -46,7 +46,7 @@ std::vector<SectionSpec> build() {
   s.push_back({"transects", SectionSpec::ArrayOfTables, false,
                "slope cross-sections: a CSV profile, or a DEM sampled along lines", {
     {.key = "transects[].id", .kind = K::String, .required = true,
-     .description = "unique name of the cross-section"},
+     .description = "unique name of the cross-section; it names the result folder DIR/<id>: letters, digits, '-', '_' and '.', not first"},
     {.key = "transects[].csv", .kind = K::String, .default_value = std::monostate{},
      .path = true,
      .description = "profile CSV (docs/profiles.md); give this, or dem + lines"},

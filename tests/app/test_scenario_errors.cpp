@@ -166,6 +166,22 @@ TEST(ScenarioErrors, CsvXorDemAndLines) {
   EXPECT_THAT(error_of(half), HasSubstr("'dem' needs 'lines' too"));
 }
 
+// A transect id names its result folder (DIR/<id>): before this check, id = "../evil" wrote
+// beside DIR, "a/b" into a subfolder and "" into DIR itself. Plain names load.
+TEST(ScenarioErrors, TransectIdMustBeAPlainName) {
+  for (const char* bad : {"../evil", "a/b", "", ".hidden", "a b", "..", "a:b"}) {
+    const std::string text =
+        with("2transects", std::string("[[transects]]\nid = \"") + bad + "\"\ncsv = \"p.csv\"\n");
+    EXPECT_THAT(error_of(text), HasSubstr(place(text, "id =", 6) + " transects[0].id = \"" + bad +
+                                          "\": not a plain name; valid: letters, digits"))
+        << bad;
+  }
+  for (const char* good : {"a", "Malin-2014_axis.v2", "7"})
+    EXPECT_NO_THROW(load_text(with("2transects", std::string("[[transects]]\nid = \"") + good +
+                                                     "\"\ncsv = \"p.csv\"\n")))
+        << good;
+}
+
 TEST(ScenarioErrors, MarkerChecks) {
   const std::string range =
       with("7markers", "[[markers]]\nname = \"v\"\nfrom_m = 1.0\nto_m = 2.0\n"
