@@ -124,9 +124,10 @@ void add_transect_command(CLI::App& app) {
       ->required();
   cmd->add_option("--lines", a->lines,
                   "line layer, any OGR format (GeoPackage, GeoJSON, Shapefile ...): one "
-                  "LINESTRING per transect, stations from its first vertex (draw it from the top of "
-                  "the slope down); a 'name' field gives the id; a layer without CRS is taken to "
-                  "be in the DEM's")
+                  "LINESTRING (or MULTILINESTRING of one part) per transect, stations from its "
+                  "first vertex (draw it from the top of the slope down: `runout run` refuses a "
+                  "source whose ground rises); a 'name' field gives the id; a layer without CRS "
+                  "is taken to be in the DEM's")
       ->required();
   cmd->add_option("--layer", a->layer, "layer of --lines to use (default: the first)");
   cmd->add_option("--band", a->band, "DEM band holding the elevations")

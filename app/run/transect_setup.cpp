@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/cmd_map.hpp"  // map_transect_id: run folders are named as the map names lines
+#include "profiles/profile_csv.hpp"
 
 namespace runout::run {
 
@@ -67,6 +68,21 @@ TransectSetup setup_transect(const scenario::Scenario& sc, const TransectInput& 
     throw std::runtime_error(fmt::format("{}: slope.source_to_m = {} m is beyond the end of "
                                          "transect '{}' ({} m)", sc.file.string(),
                                          sl.source_to_m, t.id, x_last));
+  // Stations grow downslope: the front is the largest station the flow reaches, and the
+  // runout, the reach angle and the map's stations are measured that way. A profile whose
+  // ground rises across the source was drawn (or listed) from the toe up, and would give a
+  // run that goes the other way with every measure of it wrong.
+  if (!t.profile.x.empty()) {
+    const double z_from = profiles::interpolate(t.profile.x, t.profile.z, sl.source_from_m);
+    const double z_to = profiles::interpolate(t.profile.x, t.profile.z, sl.source_to_m);
+    if (z_to > z_from)
+      throw std::runtime_error(fmt::format(
+          "{}: transect '{}': the ground rises across the source, from z = {:.2f} m at "
+          "slope.source_from_m = {} m to {:.2f} m at source_to_m = {} m; stations must grow "
+          "downslope: draw the line from the crown down (or list the profile's stations so), "
+          "and give the source along it",
+          sc.file.string(), t.id, z_from, sl.source_from_m, z_to, sl.source_to_m));
+  }
   if (sl.erodible_bed_m > 0.0) {
     if (sl.erodible_from_m != sl.source_to_m)
       throw std::runtime_error(fmt::format(

@@ -13,4 +13,10 @@ rc=$?
 grep -q '"transect": "short"' "$out/summary.json" || fail "summary.json does not list the failure"
 grep -q "beyond the end of transect 'short'" "$out/summary.json" || fail "the failure's message is not in summary.json"
 grep -q "transect short failed" "$out.err" || fail "the failure is not reported on stderr"
+# A profile listed from the toe up: refused before any work, not run the wrong way round.
+grep -q '"transect": "reversed"' "$out/summary.json" || fail "summary.json does not list the reversed transect"
+# z = 34.641 x / 60 at the source's ends, 5 and 45 m: 2.89 and 25.98 m.
+grep -q "transect 'reversed': the ground rises across the source, from z = 2.89 m at slope.source_from_m = 5 m to 25.98 m at source_to_m = 45 m; stations must grow downslope" "$out/summary.json" \
+  || { cat "$out/summary.json" >&2; fail "the reversed transect's failure does not say that the ground rises, and where"; }
+[[ ! -e $out/reversed/transect.json ]] || fail "the reversed transect was run"
 echo "batch: good transect finished, failure reported, exit $rc"
