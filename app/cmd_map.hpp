@@ -44,13 +44,6 @@ void require_unique_transect_ids(const std::vector<std::string>& ids,
 std::string line_origin(const std::string& transect_id, const std::string& line_name,
                         const std::string& lines_file);
 
-/// The one line of `lines` named `name`: throws a std::runtime_error naming the scenario
-/// file, the transect and the lines file if none or several have that name.
-template <class Line>
-std::size_t line_named(const std::vector<Line>& lines, const std::string& name,
-                       const std::string& scenario_file, const std::string& transect_id,
-                       const std::string& lines_file);
-
 /// Runs the map step; prints one line per file written and per skipped transect. Throws
 /// (scenario::ScenarioError, maps::MapError, profiles::ProfileError, std::runtime_error)
 /// with a message naming the file on bad input; nothing is left half-written.
@@ -59,6 +52,9 @@ int run_map(const MapArgs& args, const EnsureTransectResults& ensure);
 /// `runout map`.
 void add_map_command(CLI::App& app);
 
+/// The index of the one line of `lines` (profiles::Transect) named `name`: throws a
+/// std::runtime_error naming the scenario file, the transect and the lines file if none or
+/// several have that name.
 template <class Line>
 std::size_t line_named(const std::vector<Line>& lines, const std::string& name,
                        const std::string& scenario_file, const std::string& transect_id,
