@@ -217,28 +217,11 @@ TEST_F(MapCommand, WritesTheMapsOnTheDemGrid) {
 // gets ("all_c").
 TEST_F(MapCommand, TransectsWithOneIdAreRefused) {
   write_lines({{"a b", 60.0}, {"a_b", 120.0}, {"c", 90.0}});
-  const std::string one_layer = R"([site]
-name = "synthetic"
-crs = "EPSG:32643"
-[[transects]]
-id = "all"
-dem = "dem.tif"
-lines = "lines.gpkg"
-spacing_m = 2.0
-[[transects]]
-id = "CSV_ID"
-csv = "p.csv"
-[materials.soil]
-dmin_m = 0.1
-dmax_m = 0.2
-[slope]
-material = "soil"
-source_from_m = 0.0
-source_to_m = 10.0
-soil_thickness_m = 1.0
-erodible_bed_m = 0.0
-lateral_convergence = 1.0
-)";
+  // kScenario with its transects replaced: one over the whole layer, one CSV transect.
+  std::string one_layer = kScenario;
+  const auto t0 = one_layer.find("[[transects]]"), t1 = one_layer.find("[materials.soil]");
+  one_layer.replace(t0, t1 - t0, "[[transects]]\nid = \"all\"\ndem = \"dem.tif\"\nlines = \"lines.gpkg\"\n"
+                                 "spacing_m = 2.0\n[[transects]]\nid = \"CSV_ID\"\ncsv = \"p.csv\"\n");
   auto with_csv_id = [&](const std::string& id) {
     std::string t = one_layer;
     t.replace(t.find("CSV_ID"), 6, id);
