@@ -118,6 +118,24 @@ void require_unique_transect_ids(const std::vector<std::string>& ids,
             "name is used with every character but letters, digits, '-' and '_' replaced by '_')");
 }
 
+std::size_t line_named(const std::vector<profiles::Transect>& lines, const std::string& name,
+                       const std::string& scenario_file, const std::string& transect_id,
+                       const std::string& lines_file) {
+  std::size_t found = lines.size(), count = 0;
+  std::string names;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k].name == name && count++ == 0) found = k;
+    names += (names.empty() ? "" : ", ") + ("'" + lines[k].name + "'");
+  }
+  const std::string head = scenario_file + ": transect '" + transect_id + "': line_name = \"" + name + "\"";
+  if (count == 0)
+    throw std::runtime_error(head + " is not a line of " + lines_file + "; its lines are " + names);
+  if (count > 1)
+    throw std::runtime_error(head + " names " + std::to_string(count) + " lines of " + lines_file +
+                             "; valid: a name that one line has (rename the others)");
+  return found;
+}
+
 std::string line_origin(const std::string& transect_id, const std::string& line_name,
                         const std::string& lines_file) {
   return "line '" + line_name + "' of " + lines_file + " (transect '" + transect_id + "')";

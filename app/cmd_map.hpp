@@ -2,11 +2,15 @@
 // `runout map SCENARIO --out DIR`: the per-transect envelopes in DIR/<id>/envelopes.csv to
 // hazard rasters, extent polygons, a quick-look figure and QGIS styles in DIR (docs/maps.md).
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <filesystem>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+namespace runout::profiles {
+struct Transect;
+}
 
 namespace runout::app {
 
@@ -40,6 +44,12 @@ void require_unique_transect_ids(const std::vector<std::string>& ids,
                                  const std::vector<std::string>& origins,
                                  const std::string& scenario_file);
 
+/// The index of the one line of `lines` named `name`: throws a std::runtime_error naming
+/// the scenario file, the transect and the lines file if none or several have that name.
+std::size_t line_named(const std::vector<profiles::Transect>& lines, const std::string& name,
+                       const std::string& scenario_file, const std::string& transect_id,
+                       const std::string& lines_file);
+
 /// "line 'NAME' of FILE (transect 'ID')", an origin for require_unique_transect_ids().
 std::string line_origin(const std::string& transect_id, const std::string& line_name,
                         const std::string& lines_file);
@@ -51,27 +61,5 @@ int run_map(const MapArgs& args, const EnsureTransectResults& ensure);
 
 /// `runout map`.
 void add_map_command(CLI::App& app);
-
-/// The index of the one line of `lines` (profiles::Transect) named `name`: throws a
-/// std::runtime_error naming the scenario file, the transect and the lines file if none or
-/// several have that name.
-template <class Line>
-std::size_t line_named(const std::vector<Line>& lines, const std::string& name,
-                       const std::string& scenario_file, const std::string& transect_id,
-                       const std::string& lines_file) {
-  std::size_t found = lines.size(), count = 0;
-  std::string names;
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    if (lines[k].name == name && count++ == 0) found = k;
-    names += (names.empty() ? "" : ", ") + ("'" + lines[k].name + "'");
-  }
-  const std::string head = scenario_file + ": transect '" + transect_id + "': line_name = \"" + name + "\"";
-  if (count == 0)
-    throw std::runtime_error(head + " is not a line of " + lines_file + "; its lines are " + names);
-  if (count > 1)
-    throw std::runtime_error(head + " names " + std::to_string(count) + " lines of " + lines_file +
-                             "; valid: a name that one line has (rename the others)");
-  return found;
-}
 
 }  // namespace runout::app
