@@ -1,6 +1,6 @@
 // `runout map SCENARIO --out DIR`: per-transect envelopes back on the map (docs/maps.md).
-// The scenario's DEM transects are re-sampled (profiles::sample_transects) to get each
-// station's map position and the DEM's grid and CRS; maps/ does the rest.
+// The scenario's DEM transects are sampled once (run::load_transects()) for each station's
+// map position, the profile to run and the DEM's grid and CRS; maps/ does the rest.
 #include "app/cmd_map.hpp"
 
 #include <omp.h>
@@ -21,6 +21,7 @@
 #include "app/ensemble/members.hpp"
 #include "app/limits.hpp"
 #include "app/run/run_transect.hpp"
+#include "app/run/transect_setup.hpp"
 #include "app/study/study.hpp"
 #include "app/output_files.hpp"
 #include "app/scenario/scenario.hpp"
@@ -61,85 +62,20 @@ std::string g(double v) {
   return b;
 }
 
-struct MappedLine {
-  std::string id;
-  profiles::Transect line;
-  fs::path dem;
-};
-
-// Re-samples the scenario's DEM transects; CSV-only transects are reported and skipped.
-std::vector<MappedLine> map_lines(const scenario::Scenario& sc, nlohmann::json& skipped) {
-  std::vector<MappedLine> out;
-  std::vector<std::string> origins;  // of out[k], for require_unique_transect_ids()
+// The scenario's DEM transects, sampled once (run::load_transects()); CSV-only transects are
+// reported and skipped.
+std::vector<run::TransectInput> map_lines(const scenario::Scenario& sc, nlohmann::json& skipped) {
   for (const auto& t : sc.transects) {
-    if (!t.dem || !t.lines) {
-      const std::string why = "a CSV profile (" + (t.csv ? t.csv->string() : std::string("?")) +
-                              ") has no map position; give dem + lines to map it";
-      std::cout << "transect '" << t.id << "': skipped: " << why << "\n";
-      skipped.push_back({{"id", t.id}, {"reason", why}});
-      continue;
-    }
-    profiles::TransectOptions opt;
-    opt.spacing_m = t.spacing_m;
-    std::vector<profiles::Transect> lines =
-        profiles::sample_transects(t.dem->string(), t.lines->string(), opt);
-    auto add = [&](profiles::Transect& l, bool several) {
-      origins.push_back(line_origin(t.id, l.name, t.lines->string()));
-      out.push_back({map_transect_id(t.id, l.name, several), std::move(l), *t.dem});
-    };
-    if (!t.line_name.empty()) {
-      add(lines[line_named(lines, t.line_name, sc.file.string(), t.id, t.lines->string())], false);
-      continue;
-    }
-    for (auto& l : lines) add(l, lines.size() > 1);
+    if (t.dem && t.lines) continue;
+    const std::string why = "a CSV profile (" + (t.csv ? t.csv->string() : std::string("?")) +
+                            ") has no map position; give dem + lines to map it";
+    std::cout << "transect '" << t.id << "': skipped: " << why << "\n";
+    skipped.push_back({{"id", t.id}, {"reason", why}});
   }
-  std::vector<std::string> ids;
-  for (const auto& m : out) ids.push_back(m.id);
-  require_unique_transect_ids(ids, origins, sc.file.string());
-  return out;
+  return run::load_transects(sc, run::TransectKinds::dem_lines);
 }
 
 }  // namespace
-
-std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
-                            bool several_lines) {
-  return several_lines ? transect_id + "_" + sanitise(line_name) : transect_id;
-}
-
-void require_unique_transect_ids(const std::vector<std::string>& ids,
-                                 const std::vector<std::string>& origins,
-                                 const std::string& scenario_file) {
-  for (std::size_t a = 0; a < ids.size(); ++a)
-    for (std::size_t b = a + 1; b < ids.size(); ++b)
-      if (ids[a] == ids[b])
-        throw std::runtime_error(
-            scenario_file + ": " + origins[a] + " and " + origins[b] + " both have the transect id '" +
-            ids[a] + "', so their results would go to one folder; rename one of them (a line's "
-            "name is used with every character but letters, digits, '-' and '_' replaced by '_')");
-}
-
-std::size_t line_named(const std::vector<profiles::Transect>& lines, const std::string& name,
-                       const std::string& scenario_file, const std::string& transect_id,
-                       const std::string& lines_file) {
-  std::size_t found = lines.size(), count = 0;
-  std::string names;
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    if (lines[k].name == name && count++ == 0) found = k;
-    names += (names.empty() ? "" : ", ") + ("'" + lines[k].name + "'");
-  }
-  const std::string head = scenario_file + ": transect '" + transect_id + "': line_name = \"" + name + "\"";
-  if (count == 0)
-    throw std::runtime_error(head + " is not a line of " + lines_file + "; its lines are " + names);
-  if (count > 1)
-    throw std::runtime_error(head + " names " + std::to_string(count) + " lines of " + lines_file +
-                             "; valid: a name that one line has (rename the others)");
-  return found;
-}
-
-std::string line_origin(const std::string& transect_id, const std::string& line_name,
-                        const std::string& lines_file) {
-  return "line '" + line_name + "' of " + lines_file + " (transect '" + transect_id + "')";
-}
 
 EnsureTransectResults existing_results(const fs::path& dir, const std::string& scenario) {
   return [dir, scenario](const std::string& id) {
@@ -162,7 +98,7 @@ namespace {
 
 // What every map of a scenario shares: the mapped lines, the DEM, the grid and the rules.
 struct MapSetup {
-  std::vector<MappedLine> lines;
+  std::vector<run::TransectInput> lines;  ///< each with its map_line
   fs::path dem;
   maps::Grid grid;
   fs::path rules_file;
@@ -173,11 +109,11 @@ MapSetup prepare_map(const scenario::Scenario& sc, nlohmann::json& skipped) {
   const scenario::MapOptions& mo = sc.map;
   MapSetup m;
   m.lines = map_lines(sc, skipped);
-  const std::vector<MappedLine>& lines = m.lines;
+  const std::vector<run::TransectInput>& lines = m.lines;
   if (lines.empty())
     throw std::runtime_error(sc.file.string() + ": no transect with dem + lines, so nothing to "
                              "map (CSV profiles have no map position)");
-  // (map_lines() refused two lines with one id.)
+  // (run::load_transects() refused two lines with one id.)
   for (const auto& l : lines)
     if (fs::weakly_canonical(l.dem) != fs::weakly_canonical(lines.front().dem))
       throw std::runtime_error(sc.file.string() + ": transects '" + lines.front().id + "' and '" +
@@ -203,9 +139,9 @@ MapSetup prepare_map(const scenario::Scenario& sc, nlohmann::json& skipped) {
   m.rules_file = mo.intensity_rules ? *mo.intensity_rules : default_rules();
   m.rules = maps::load_intensity_rules(m.rules_file);
   m.grid = maps::grid_of_raster(m.dem, mo.cell_size_m);
-  if (lines.front().line.crs != m.grid.crs_name)
+  if (lines.front().map_line->crs != m.grid.crs_name)
     throw std::runtime_error(m.dem.string() + ": transects were walked in " +
-                             lines.front().line.crs + ", not in the DEM's CRS " + m.grid.crs_name);
+                             lines.front().map_line->crs + ", not in the DEM's CRS " + m.grid.crs_name);
   return m;
 }
 
@@ -224,8 +160,9 @@ std::vector<maps::MapTransect> envelopes_on_map(const MapSetup& setup,
       throw std::runtime_error(file.string() + ": arrival_threshold_m = " + g(thr) +
                                " m, but the scenario's output.arrival_threshold_m is " +
                                g(mo.arrival_threshold_m) + " m; re-run `runout run` or set it");
-    maps::place_stations(l.line.station_m, l.line.map_x, l.line.map_y, mt.envelope.station_m,
-                         file.string() + " (line '" + l.line.name + "')", mt.x_m, mt.y_m);
+    const profiles::Transect& line = *l.map_line;
+    maps::place_stations(line.station_m, line.map_x, line.map_y, mt.envelope.station_m,
+                         file.string() + " (line '" + line.name + "')", mt.x_m, mt.y_m);
     mts.push_back(std::move(mt));
   }
   return mts;
@@ -494,14 +431,6 @@ int run_map_batch(const BatchArgs& args) {
   const int threads = a.threads > 0 ? a.threads : sc.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
   auto base = std::make_shared<const scenario::Scenario>(sc);
-  std::vector<run::TransectInput> inputs;
-  for (run::TransectInput& t : run::load_transects(sc))
-    if (t.map_line) inputs.push_back(std::move(t));
-  auto input_of = [&](const std::string& id) -> const run::TransectInput& {
-    for (const auto& t : inputs)
-      if (t.id == id) return t;
-    throw std::logic_error("runout map: no transect input for " + id);
-  };
 
   // The jobs: the scenario's mapped lines, then each member's; a member's transect whose
   // inputs are the scenario's own (same digest) uses the scenario's folder.
@@ -514,7 +443,7 @@ int run_map_batch(const BatchArgs& args) {
     // this tool stopped while writing it (run::kOutputsIncomplete).
     const bool given = fs::exists(d / "envelopes.csv", ec) && !fs::exists(d / "transect.json", ec) &&
                        !run::outputs_incomplete(d);
-    if (!given) jobs.push_back({l.id, base, input_of(l.id), d});
+    if (!given) jobs.push_back({l.id, base, l, d});
   }
   for (std::size_t m = 0; m < members.size(); ++m)
     for (const auto& l : setup.lines) {
@@ -526,7 +455,7 @@ int run_map_batch(const BatchArgs& args) {
       const fs::path d = dir / "ensemble" / mb.folder / l.id;
       member_dirs[m].push_back(d);
       jobs.push_back({fmt::format("member {}/{} ({}) {}", mb.number, members.size(), mb.label, l.id),
-                      mb.scenario, input_of(l.id), d});
+                      mb.scenario, l, d});
     }
 
   std::vector<batch::JobOutcome> outcomes;

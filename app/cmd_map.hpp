@@ -2,15 +2,9 @@
 // `runout map SCENARIO --out DIR`: the per-transect envelopes in DIR/<id>/envelopes.csv to
 // hazard rasters, extent polygons, a quick-look figure and QGIS styles in DIR (docs/maps.md).
 #include <CLI/CLI.hpp>
-#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <vector>
-
-namespace runout::profiles {
-struct Transect;
-}
 
 namespace runout::app {
 
@@ -30,29 +24,6 @@ using EnsureTransectResults = std::function<std::filesystem::path(const std::str
 /// transect, the file, and that `runout run SCENARIO` makes it.
 EnsureTransectResults existing_results(const std::filesystem::path& dir,
                                        const std::string& scenario);
-
-/// The map ids of a scenario transect's lines: the transect's id for one line (the one named
-/// by line_name, or the layer's only line); "<id>_<line name>" for each line of a layer with
-/// several when line_name is ''. Exposed for `runout run`, which must name its folders so.
-std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
-                            bool several_lines);
-
-/// Throws a std::runtime_error naming the scenario file, both origins and the id if two
-/// transects have the same id: their results would go to the same folder (DIR/<id>).
-/// `origins[k]` says where `ids[k]` comes from ("transect 'x'", "line 'a' of FILE ...").
-void require_unique_transect_ids(const std::vector<std::string>& ids,
-                                 const std::vector<std::string>& origins,
-                                 const std::string& scenario_file);
-
-/// The index of the one line of `lines` named `name`: throws a std::runtime_error naming
-/// the scenario file, the transect and the lines file if none or several have that name.
-std::size_t line_named(const std::vector<profiles::Transect>& lines, const std::string& name,
-                       const std::string& scenario_file, const std::string& transect_id,
-                       const std::string& lines_file);
-
-/// "line 'NAME' of FILE (transect 'ID')", an origin for require_unique_transect_ids().
-std::string line_origin(const std::string& transect_id, const std::string& line_name,
-                        const std::string& lines_file);
 
 /// Runs the map step; prints one line per file written and per skipped transect. Throws
 /// (scenario::ScenarioError, maps::MapError, profiles::ProfileError, std::runtime_error)

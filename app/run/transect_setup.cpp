@@ -4,17 +4,66 @@
 
 #include <fmt/format.h>
 
-#include "app/cmd_map.hpp"  // map_transect_id: run folders are named as the map names lines
+#include "app/cmd_transect.hpp"  // sanitise()
 #include "profiles/profile_csv.hpp"
 
 namespace runout::run {
 
-std::vector<TransectInput> load_transects(const scenario::Scenario& sc) {
+std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
+                            bool several_lines) {
+  return several_lines ? transect_id + "_" + app::sanitise(line_name) : transect_id;
+}
+
+namespace {
+
+// Throws if two transects have one id: their results would go to one folder (DIR/<id>).
+// origins[k] says where in[k] comes from ("transect 'x' (FILE)", line_origin()).
+void require_unique_ids(const std::vector<TransectInput>& in, const std::vector<std::string>& origins,
+                        const std::string& scenario_file) {
+  for (std::size_t a = 0; a < in.size(); ++a)
+    for (std::size_t b = a + 1; b < in.size(); ++b)
+      if (in[a].id == in[b].id)
+        throw std::runtime_error(
+            scenario_file + ": " + origins[a] + " and " + origins[b] + " both have the transect id '" +
+            in[a].id + "', so their results would go to one folder; rename one of them (a line's "
+            "name is used with every character but letters, digits, '-' and '_' replaced by '_')");
+}
+
+// The index of the one line of `lines` named `name`; throws naming the scenario, the
+// transect and the lines file if none or several have it.
+std::size_t line_named(const std::vector<profiles::Transect>& lines, const std::string& name,
+                       const std::string& scenario_file, const std::string& transect_id,
+                       const std::string& lines_file) {
+  std::size_t found = lines.size(), count = 0;
+  std::string names;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k].name == name && count++ == 0) found = k;
+    names += (names.empty() ? "" : ", ") + ("'" + lines[k].name + "'");
+  }
+  const std::string head = scenario_file + ": transect '" + transect_id + "': line_name = \"" + name + "\"";
+  if (count == 0)
+    throw std::runtime_error(head + " is not a line of " + lines_file + "; its lines are " + names);
+  if (count > 1)
+    throw std::runtime_error(head + " names " + std::to_string(count) + " lines of " + lines_file +
+                             "; valid: a name that one line has (rename the others)");
+  return found;
+}
+
+// "line 'NAME' of FILE (transect 'ID')", an origin for require_unique_ids().
+std::string line_origin(const std::string& transect_id, const std::string& line_name,
+                        const std::string& lines_file) {
+  return "line '" + line_name + "' of " + lines_file + " (transect '" + transect_id + "')";
+}
+
+}  // namespace
+
+std::vector<TransectInput> load_transects(const scenario::Scenario& sc, TransectKinds kinds) {
   std::vector<TransectInput> out;
-  std::vector<std::string> origins;  // of out[k], for app::require_unique_transect_ids()
+  std::vector<std::string> origins;  // of out[k], for require_unique_ids()
   for (const scenario::Transect& t : sc.transects) {
     if (t.csv) {
-      out.push_back({t.id, profiles::read_profile_csv(t.csv->string()), std::nullopt});
+      if (kinds == TransectKinds::dem_lines) continue;
+      out.push_back({t.id, profiles::read_profile_csv(t.csv->string()), std::nullopt, {}});
       origins.push_back("transect '" + t.id + "' (" + t.csv->string() + ")");
       continue;
     }
@@ -28,21 +77,20 @@ std::vector<TransectInput> load_transects(const scenario::Scenario& sc) {
     std::vector<profiles::Transect> chosen;
     if (!t.line_name.empty())
       chosen.push_back(std::move(
-          lines[app::line_named(lines, t.line_name, sc.file.string(), t.id, t.lines->string())]));
+          lines[line_named(lines, t.line_name, sc.file.string(), t.id, t.lines->string())]));
     else
       chosen = std::move(lines);
     for (auto& l : chosen) {
       TransectInput in;
-      in.id = app::map_transect_id(t.id, l.name, t.line_name.empty() && chosen.size() > 1);
+      in.id = map_transect_id(t.id, l.name, t.line_name.empty() && chosen.size() > 1);
       in.profile = l.to_profile(t.dem->string());
-      origins.push_back(app::line_origin(t.id, l.name, t.lines->string()));
+      origins.push_back(line_origin(t.id, l.name, t.lines->string()));
       in.map_line = std::move(l);
+      in.dem = *t.dem;
       out.push_back(std::move(in));
     }
   }
-  std::vector<std::string> ids;
-  for (const auto& in : out) ids.push_back(in.id);
-  app::require_unique_transect_ids(ids, origins, sc.file.string());
+  require_unique_ids(out, origins, sc.file.string());
   return out;
 }
 

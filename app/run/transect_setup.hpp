@@ -1,7 +1,8 @@
 #pragma once
 // From a scenario to what one transect's run needs: its profile (a CSV file, or a line
 // sampled from a DEM, with its map position), the slope and packing options, the material
-// and the settling options. Shared by `runout prepare` and `runout run`.
+// and the settling options. Shared by `runout prepare`, `runout run` and `runout map`.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,14 +18,28 @@ namespace runout::run {
 /// One cross-section to simulate. A scenario [[transects]] entry naming a DEM and a line
 /// layer without line_name gives one per line.
 struct TransectInput {
-  std::string id;  ///< scenario id, or app::map_transect_id's "<id>_<line>" for a layer of several lines
+  std::string id;  ///< scenario id, or map_transect_id()'s "<id>_<line>" for a layer of several lines
   profiles::Profile profile;
   std::optional<profiles::Transect> map_line;  ///< DEM transects: stations in map view
+  std::filesystem::path dem;                   ///< DEM transects: the raster sampled
 };
 
-/// Every transect of the scenario, in order. Throws std::runtime_error (or ProfileError)
-/// naming the scenario, the transect and the problem.
-std::vector<TransectInput> load_transects(const scenario::Scenario& sc);
+/// The ids of a scenario transect's lines: the transect's id for one line (the one named by
+/// line_name, or the layer's only line); "<id>_<line name>" (app::sanitise()d) for each line
+/// of a layer with several when line_name is ''. `runout run` names its folders so, and
+/// `runout map` reads them so.
+std::string map_transect_id(const std::string& transect_id, const std::string& line_name,
+                            bool several_lines);
+
+/// Which of the scenario's transects load_transects() reads: every one, or only those
+/// sampled from a DEM (the ones with a map position: `runout map`).
+enum class TransectKinds { all, dem_lines };
+
+/// The scenario's transects, in order. Throws std::runtime_error (or ProfileError) naming
+/// the scenario, the transect and the problem, and when two get one id (their results would
+/// go to one folder).
+std::vector<TransectInput> load_transects(const scenario::Scenario& sc,
+                                          TransectKinds kinds = TransectKinds::all);
 
 struct TransectSetup {
   profiles::SlopeOptions slope;
