@@ -140,6 +140,10 @@ void Simulation::build_wall_grid(double pxmin, double pxmax, double pymin, doubl
 
 void Simulation::rebuild() {
   const std::size_t n = p_.size();
+  // The team's shares of the list being replaced, in disks (build_first()).
+  build_split_.clear();
+  if (chunk_blocks_ > 0 && team_first_.size() >= 2 && team_first_nc_ == chunk_count())
+    for (const std::int64_t c : team_first_) build_split_.push_back(range_start(c));
   ++stats_.rebuilds;
   if (s_.time_steps) clock_.build_start_s.push_back(omp_get_wtime());
 
@@ -181,8 +185,7 @@ void Simulation::rebuild() {
   if (scratch_by_pair) {
     const std::size_t cap = std::min(spare_f64_.size(), pairs_.i.size());
     for (int u = 0; u < nreq; ++u) {
-      const std::size_t k0 = n * static_cast<std::size_t>(u) / static_cast<std::size_t>(nreq);
-      const std::size_t k1 = n * static_cast<std::size_t>(u + 1) / static_cast<std::size_t>(nreq);
+      const std::size_t k0 = build_first(u, nreq, n), k1 = build_first(u + 1, nreq, n);
       const std::size_t end = u + 1 < nreq ? std::min<std::size_t>(pairs_.row_start[k1], cap) : cap;
       scratch_at[static_cast<std::size_t>(u)] = pairs_.row_start[k0];
       scratch_by_pair = scratch_by_pair && pairs_.row_start[k0] + 2 * (k1 - k0) <= end;
@@ -194,8 +197,7 @@ void Simulation::rebuild() {
 #pragma omp parallel num_threads(nreq) if (nreq > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    const std::size_t i0 = build_first(t, nt, n), i1 = build_first(t + 1, nt, n);
     {
       // Each thread reading what it drifted (min and max are exact in any order).
       const double* __restrict px = p_.x.data();
@@ -415,7 +417,7 @@ void Simulation::rebuild() {
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    auto first_row = [&](int u) { return n * static_cast<std::size_t>(u) / static_cast<std::size_t>(nt); };
+    auto first_row = [&](int u) { return build_first(u, nt, n); };
     const std::size_t i0 = first_row(t), i1 = first_row(t + 1);  // this thread's rows
     if (in_place) {
       build_sync_.arrive_and_wait(nt, [&] {
@@ -590,8 +592,7 @@ void Simulation::rebuild() {
     {
       const int t = omp_get_thread_num();
       const int nt = omp_get_num_threads();
-      const std::size_t i0 = n * static_cast<std::size_t>(t) / nt;
-      const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / nt;
+      const std::size_t i0 = build_first(t, nt, n), i1 = build_first(t + 1, nt, n);
       WallList& out = t == 0 ? wnext : wall_parts_[t];
       if (t > 0) out.clear_candidates();
       std::vector<std::int32_t> feats;

@@ -393,6 +393,18 @@ class Simulation {
   std::vector<double> team_cost_;
   std::vector<std::int64_t> team_first_;  ///< first chunk of each share, and the chunk count
   std::int64_t team_first_nc_ = 0;        ///< for which they were planned (plan_team_shares())
+  /// The first disk of each team share (and the disk count) when the list build began;
+  /// empty without a plan. The build splits its work between the threads there, so that
+  /// each bins, re-orders and lists the disks it has been stepping, which are in its core's
+  /// cache, not an equal half of them.
+  std::vector<std::size_t> build_split_;
+  /// The first disk of thread t's part of a list build on nt threads (build_split_, or an
+  /// equal split when it has no plan for nt).
+  [[nodiscard]] std::size_t build_first(int t, int nt, std::size_t n) const {
+    if (build_split_.size() == static_cast<std::size_t>(nt) + 1 && build_split_.back() == n)
+      return build_split_[static_cast<std::size_t>(t)];
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+  }
   std::vector<double> range_sums_;  ///< particle pass, per range (range_stride() each)
   Energy dissipated_;
   std::vector<double> wall_fx_, wall_fy_;  ///< per polyline [N]
