@@ -12,6 +12,9 @@ target_link_libraries(runout_sparse_team PRIVATE runout::core)
 find_package(Threads REQUIRED)
 add_executable(runout_core_to_core core_to_core.cpp)
 target_link_libraries(runout_core_to_core PRIVATE Threads::Threads)
+# When the host takes each vCPU away, and whether both at once (bench/RESULTS.md, 2026-12-24 evening).
+add_executable(runout_cpu_gaps cpu_gaps.cpp)
+target_link_libraries(runout_cpu_gaps PRIVATE Threads::Threads)
 # The re-ordering's gather and copy on two threads: halves of one set of arrays against a
 # set each (Particles::reorder_part(); bench/RESULTS.md, 2026-12-24 morning).
 add_executable(runout_halves_copy halves_copy.cpp)
