@@ -466,7 +466,7 @@ int run_map_batch(const BatchArgs& args) {
       if (!run::finished_with(j.dir, run::run_digest(*j.scenario, j.input.id), done))
         check_run_limits(*j.scenario, {j.input});
     }
-    outcomes = batch::run_transect_jobs(jobs, args.quiet);
+    outcomes = batch::run_transect_jobs(jobs, args.quiet, a.jobs);
   }
   if (!rk.root()) return 0;  // rank 0 reports and writes the maps
 
@@ -534,6 +534,11 @@ void add_map_command(CLI::App& app) {
   cmd->add_option("--threads", a->map.threads,
                   "OpenMP threads for transects run first (0 = the scenario's); with mpirun, "
                   "per rank")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--jobs", a->map.jobs,
+                  "transect runs at once (per rank with mpirun), each on threads / jobs OpenMP "
+                  "threads; 0 = auto: one per thread, fewer if memory is short. The maps do not "
+                  "depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", a->quiet, "no progress output for the transects run first");
   cmd->callback([a]() { throw CLI::RuntimeError(run_map_batch(*a)); });

@@ -12,6 +12,7 @@ struct MapArgs {
   std::string scenario;  ///< scenario file
   std::string out;       ///< folder with DIR/<id>/envelopes.csv; the maps go here too
   int threads = 0;       ///< for the transects that must be run first; 0 = the scenario's
+  int jobs = 0;          ///< transect runs at once per rank; 0 = auto (batch::choose_concurrency)
   bool no_run = false;   ///< only existing envelopes; a missing one is an error
 };
 

@@ -37,6 +37,7 @@ struct StudyOptions {
   bool zip = false;
   std::string out;
   int threads = 0;
+  int jobs = 1;  ///< variant runs at once (batch::choose_concurrency); 1: one after another
   std::vector<std::string> only;
   int reference = 0;  ///< 1-based; 0 = the finest
   double tolerance = 0.1;
@@ -202,7 +203,10 @@ int run_study(const StudyOptions& o) {
       jobs.push_back({fmt::format("variant {}/{} ({}) {}", p.variant.number, plan.size(),
                                   p.variant.label, in.id),
                       p.sc, in, out / p.variant.folder / in.id});
-  const std::vector<batch::JobOutcome> outcomes = batch::run_transect_jobs(jobs, o.quiet);
+  batch::Concurrency used;
+  const std::vector<batch::JobOutcome> outcomes = batch::run_transect_jobs(jobs, o.quiet, o.jobs, &used);
+  st.threads = used.threads_per_job;
+  st.runs_at_once = used.jobs;
   bool failures = false;
   std::size_t job = 0;
   for (Planned& p : plan)
@@ -279,6 +283,11 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--zip", o->zip, "pair the values of several --vary in order instead of the grid");
   cmd->add_option("--out", o->out, "study folder")->required();
   cmd->add_option("--threads", o->threads, "OpenMP threads (0 = the scenario's run.threads, else all)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--jobs", o->jobs,
+                  "variant runs at once, each on threads / jobs OpenMP threads (0 = one per "
+                  "thread, fewer if memory is short). Default 1: runs side by side share the "
+                  "machine, which skews the wall times the study compares")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--transect", o->only, "run only these transect ids");
   cmd->add_option("--reference", o->reference, "variant number (1-based, as in study.md) to compare with")

@@ -105,6 +105,18 @@ std::size_t max_snapshots(const scenario::Scenario& sc) {
   return sc.output.snapshot_times_s.size() + 2;
 }
 
+double estimated_run_bytes(const scenario::Scenario& sc, const run::TransectInput& in) {
+  run::TransectSetup su;
+  try {
+    su = run::setup_transect(sc, in);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+  const double n = estimate_particles(in.profile, su.slope).particles;
+  return n * (kRunBytesPerParticle +
+              static_cast<double>(max_snapshots(sc)) * kSnapshotMemoryBytesPerParticle);
+}
+
 void check_run_limits(const scenario::Scenario& sc, const std::vector<run::TransectInput>& inputs) {
   std::vector<std::string> problems;
   for (const run::TransectInput& in : inputs) {

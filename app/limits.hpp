@@ -77,6 +77,11 @@ std::size_t max_snapshots(const scenario::Scenario& sc);
 /// left to fail in their own turn (a batch reports them and runs the others).
 void check_run_limits(const scenario::Scenario& sc, const std::vector<run::TransectInput>& inputs);
 
+/// Peak memory of one `runout run` of transect `in` [bytes]: its estimated particles times
+/// kRunBytesPerParticle, plus its snapshots held in memory until written; 0 when its setup
+/// fails (it will fail in its turn). For how many runs a batch may hold at once.
+double estimated_run_bytes(const scenario::Scenario& sc, const run::TransectInput& in);
+
 /// Throws LimitError if `nx` x `ny` cells exceed map.max_raster_cells. `grid_text` says
 /// where the grid comes from (the DEM, map.cell_size_m).
 void check_raster_cells(const scenario::Scenario& sc, double nx, double ny,

@@ -1,13 +1,23 @@
 #include "app/batch/transect_batch.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
+
+#include <omp.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "app/batch/ranks.hpp"
+#include "app/limits.hpp"
 #include "app/output_files.hpp"
 #include "app/run/run_outputs.hpp"
 #include "app/run/run_transect.hpp"
@@ -62,7 +72,40 @@ JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet
 
 }  // namespace
 
-std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet) {
+Concurrency choose_concurrency(int requested, int threads, std::size_t pending, double job_bytes,
+                               double available_bytes) {
+  Concurrency c;
+  threads = std::max(threads, 1);
+  const auto most = static_cast<long long>(std::max<std::size_t>(pending, 1));
+  long long jobs = requested > 0 ? requested : threads;
+  jobs = std::min(jobs, most);
+  if (requested <= 0 && job_bytes > 0.0 && available_bytes > 0.0) {
+    const double fit = std::floor(0.8 * available_bytes / job_bytes);
+    if (fit < static_cast<double>(jobs)) {
+      jobs = std::max(1LL, static_cast<long long>(fit));
+      c.memory_bound = true;
+    }
+  }
+  c.jobs = static_cast<int>(jobs);
+  c.threads_per_job = std::max(1, threads / c.jobs);
+  return c;
+}
+
+double available_memory_bytes() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while (f >> key >> kib) {
+    std::getline(f, unit);
+    if (key == "MemAvailable:") return kib * 1024.0;
+  }
+  const long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
+std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet,
+                                          int requested_jobs, Concurrency* used) {
   const Ranks r = ranks();
   const std::string prefix = r.size > 1 ? fmt::format("[rank {}/{}] ", r.rank, r.size) : "";
   // No rank writes before every rank has made its list. Callers list from the files there
@@ -73,14 +116,73 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   // by holding rank 0 back 300 ms, gone with this barrier).
   barrier();
   std::vector<JobOutcome> out(jobs.size());
-  nlohmann::json mine = nlohmann::json::array();
+  // This rank's jobs, in job order, and how many of them go at once: those still to run
+  // (not finished with the same inputs) decide, with the largest one's memory.
+  std::vector<std::size_t> own;
+  std::size_t pending = 0;
+  double job_bytes = 0.0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!r.owns(i)) continue;
-    out[i] = run_one(jobs[i], prefix, quiet);
-    out[i].rank = r.rank;
+    own.push_back(i);
+    nlohmann::json done;
+    if (run::finished_with(jobs[i].dir, run::run_digest(*jobs[i].scenario, jobs[i].input.id), done))
+      continue;
+    ++pending;
+    if (requested_jobs != 1)
+      job_bytes = std::max(job_bytes, app::estimated_run_bytes(*jobs[i].scenario, jobs[i].input));
+  }
+  const int threads = omp_get_max_threads();
+  const Concurrency c =
+      requested_jobs == 1 ? Concurrency{1, threads, false}
+                          : choose_concurrency(requested_jobs, threads, pending, job_bytes,
+                                               available_memory_bytes());
+  if (used != nullptr) *used = c;
+  if (c.jobs == 1) {
+    for (const std::size_t i : own) {
+      out[i] = run_one(jobs[i], prefix, quiet);
+      out[i].rank = r.rank;
+    }
+  } else {
+    if (!quiet)
+      fmt::print(stderr, "{}{} transect runs at once, {} thread{} each{}\n", prefix, c.jobs,
+                 c.threads_per_job, c.threads_per_job == 1 ? "" : "s",
+                 c.memory_bound ? fmt::format(" (memory: about {:.0f} MB a run, {:.0f} MB available)",
+                                              job_bytes / 1e6, available_memory_bytes() / 1e6)
+                                : "");
+    // Workers take the next job in order as they finish one. Each worker's OpenMP regions
+    // are its own team (an OpenMP thread count is per thread, so each sets its own); only
+    // this thread calls MPI (MpiSession: funneled).
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      omp_set_num_threads(c.threads_per_job);
+      for (std::size_t k = next++; k < own.size(); k = next++) {
+        const std::size_t i = own[k];
+        try {
+          out[i] = run_one(jobs[i], prefix, quiet);
+        } catch (...) {  // run_one reports std::exception itself; anything else ends here
+          out[i] = JobOutcome{};
+          out[i].ran_here = true;
+          out[i].error = "failed with an exception that is not a std::exception";
+          fmt::print(stderr, "runout: {}{} {}\n", prefix, jobs[i].label, out[i].error);
+        }
+        out[i].rank = r.rank;
+      }
+    };
+    std::vector<std::thread> workers;
+    try {
+      for (int w = 1; w < c.jobs; ++w) workers.emplace_back(work);
+    } catch (const std::system_error& e) {  // no more threads: the ones started do the rest
+      fmt::print(stderr, "runout: {}started {} of {} workers ({}); the batch goes on with those\n",
+                 prefix, workers.size() + 1, c.jobs, e.what());
+    }
+    work();  // this thread is a worker too, then back to its own thread count
+    omp_set_num_threads(threads);
+    for (auto& w : workers) w.join();
+  }
+  nlohmann::json mine = nlohmann::json::array();
+  for (const std::size_t i : own)
     mine.push_back({{"job", i}, {"ok", out[i].ok}, {"reused", out[i].reused},
                     {"wall_s", out[i].wall_s}, {"error", out[i].error}});
-  }
   // Every rank's outcomes to rank 0 (this also waits for every rank to finish its jobs).
   const std::vector<std::string> all = gather_to_root(mine.dump());
   for (std::size_t k = 0; k < all.size(); ++k) {

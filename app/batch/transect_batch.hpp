@@ -1,12 +1,14 @@
 #pragma once
 // A batch of transect runs (`runout map`: the scenario's transects and those of every
-// ensemble member) spread over the ranks of an MPI job, round robin in job order
-// (app/batch/ranks.hpp). Each job runs as `runout run` runs a transect: pack, settle,
+// ensemble member; `runout study`: every variant's) spread over the ranks of an MPI job,
+// round robin in job order (app/batch/ranks.hpp), and on each rank several at once, each
+// on threads of its own (choose_concurrency()), handed out in job order as runs finish. Each job runs as `runout run` runs a transect: pack, settle,
 // trigger, run out, then envelopes.csv, transect.json and the rest into its folder. A job
 // whose folder holds a finished result with the same inputs (run::finished_with) is reused;
 // a checkpoint with the same inputs is continued. A job that fails is reported and the
 // others still run. Each transect's numbers depend only on its inputs and the thread count,
-// so the results are the same whichever rank runs a job.
+// so the results are the same whichever rank or worker runs a job, and however many run at
+// once.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -33,11 +35,33 @@ struct JobOutcome {
   std::string error;    ///< why not ok
 };
 
+/// How many of a rank's transect runs go at once, and on how many OpenMP threads each.
+struct Concurrency {
+  int jobs = 1;             ///< runs at once
+  int threads_per_job = 1;  ///< OpenMP threads of each run
+  bool memory_bound = false;  ///< fewer runs at once than the threads allow: memory
+};
+
+/// The runs at once for `pending` runs to make on `threads` OpenMP threads. `requested` > 0:
+/// that many (at most `pending`); 0 (auto): one per thread, at most `pending`, and no more
+/// than fit in 80 % of `available_bytes` at `job_bytes` each (the largest run's estimate;
+/// at least one). Each run gets threads / jobs threads, at least 1. A transect's numbers do
+/// not depend on its thread count, so this changes only the wall time (and the memory).
+Concurrency choose_concurrency(int requested, int threads, std::size_t pending, double job_bytes,
+                               double available_bytes);
+
+/// Memory the system can give without swapping [bytes]: MemAvailable of /proc/meminfo, else
+/// the free physical pages.
+double available_memory_bytes();
+
 /// Waits until every rank has its list (which may have been made from the files there),
 /// runs the jobs this rank owns, then waits for every rank. Returns on rank 0 the outcome of
 /// every job (in job order), on the other ranks only their own (the rest default: not ok).
 /// `quiet` drops the progress lines (stage changes and a line every 10 s, on stderr, prefixed
-/// with the rank when there are several).
-std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet);
+/// with the rank when there are several). `requested_jobs`: the runs at once on this rank
+/// (choose_concurrency(); 0 = auto) on the caller's OpenMP threads (omp_get_max_threads());
+/// what was used goes to `used` when given.
+std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet,
+                                          int requested_jobs, Concurrency* used = nullptr);
 
 }  // namespace runout::batch

@@ -44,6 +44,7 @@ void write_h5_file(const std::filesystem::path& path, const std::string& what,
   H5::Exception::dontPrint();
   std::vector<unsigned char> image;
   h5::guard(path, what, [&] {
+    const std::lock_guard<std::recursive_mutex> lock(h5::file_mutex());
     H5::FileAccPropList fapl;
     // Core driver, grown 16 MiB at a time, no backing store: nothing is written to disk.
     fapl.setCore(16u << 20, false);

@@ -117,6 +117,7 @@ void write_slope_h5(const std::filesystem::path& path, const SlopeData& s) {
 
 SlopeData read_slope_h5(const std::filesystem::path& path) {
   H5::Exception::dontPrint();
+  const std::lock_guard<std::recursive_mutex> lock(h5::file_mutex());
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw IoError(path.string() + ": no such file");

@@ -5,12 +5,22 @@
 #include <H5Cpp.h>
 
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "app/io/error.hpp"
 
 namespace runout::io::h5 {
+
+// One file's HDF5 work at a time in the process. The Debian library is built thread-safe
+// (a lock around each C call), but the C++ API's objects are not covered by it, and a batch
+// runs transects on several threads (app/batch/transect_batch.hpp), each writing its
+// checkpoints and run.h5. Each function that opens a file holds this until it is closed.
+inline std::recursive_mutex& file_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
 
 // Runs f; an H5::Exception (not a std::exception) becomes an IoError naming the file and
 // what was being done.

@@ -83,6 +83,7 @@ void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader&
 CheckpointHeader read_checkpoint_header(const std::filesystem::path& path) {
   H5::Exception::dontPrint();
   return io::h5::guard(path, "reading the checkpoint header", [&] {
+    const std::lock_guard<std::recursive_mutex> lock(io::h5::file_mutex());
     H5::H5File f(path.string(), H5F_ACC_RDONLY);
     if (io::h5::get_string(f, "format") != kFormat)
       throw io::IoError(path.string() + ": not a runout checkpoint");
@@ -109,6 +110,7 @@ void read_checkpoint(const std::filesystem::path& path,
                      const std::function<void(core::StateVisitor&)>& visit) {
   H5::Exception::dontPrint();
   io::h5::guard(path, "reading the checkpoint", [&] {
+    const std::lock_guard<std::recursive_mutex> lock(io::h5::file_mutex());
     H5::H5File f(path.string(), H5F_ACC_RDONLY);
     H5::Group g = f.openGroup("state");
     H5State st(g, path, true);

@@ -305,6 +305,7 @@ nlohmann::json write_study(const Study& s, const std::filesystem::path& dir) {
   j["combined"] = s.zip ? "zip (values paired in order)" : "grid (every combination)";
   j["keys"] = s.keys;
   j["threads"] = s.threads;
+  j["runs_at_once"] = s.runs_at_once;
   j["reference"] = {{"variant", ref.number}, {"label", ref.label}, {"why", s.reference_reason}};
   j["tolerance"] = {{"relative", s.tolerance.relative},
                     {"length_floor_m", s.tolerance.length_floor_m},
@@ -431,9 +432,12 @@ nlohmann::json write_study(const Study& s, const std::filesystem::path& dir) {
 
   // study.md
   std::string md = fmt::format("# Speed against error: `{}`\n\n", s.scenario.filename().string());
-  md += fmt::format("Scenario `{}`; varied ({}): {}. Threads: {}.\n\n", s.scenario.string(),
+  md += fmt::format("Scenario `{}`; varied ({}): {}. Threads: {}{}.\n\n", s.scenario.string(),
                     s.zip ? "values paired in order" : "every combination",
-                    fmt::join(s.vary_arguments, "; "), s.threads);
+                    fmt::join(s.vary_arguments, "; "), s.threads,
+                    s.runs_at_once > 1 ? fmt::format(" per run, {} runs side by side (their wall "
+                                                     "times share the machine)", s.runs_at_once)
+                                       : "");
   md += fmt::format("**Reference**: variant {} ({}): {}.\n\n", ref.number, ref.label, s.reference_reason);
   md += fmt::format(
       "**Tolerance**: an output is within tolerance when its absolute difference from the "

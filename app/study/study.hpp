@@ -95,7 +95,8 @@ struct Study {
   std::vector<std::string> keys;  ///< every varied key, in order
   std::vector<std::string> vary_arguments;
   bool zip = false;
-  int threads = 0;
+  int threads = 0;       ///< OpenMP threads of each variant's run
+  int runs_at_once = 1;  ///< variant runs side by side (`--jobs`)
   std::vector<Variant> variants;
   std::size_t reference = 0;  ///< index into variants
   std::string reference_reason;

@@ -89,6 +89,14 @@ set_tests_properties(cli.map_reruns_a_stopped_transect_and_reuses_the_rest PROPE
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "given used as is"
                      TIMEOUT 300)
 
+# Two transect runs at once in one process (`--jobs 2`) against one at a time.
+add_test(NAME cli.map_with_two_runs_at_once_matches_one_at_a_time
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_jobs.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_map.toml ${CMAKE_CURRENT_BINARY_DIR}/map_jobs)
+set_tests_properties(cli.map_with_two_runs_at_once_matches_one_at_a_time PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "identical to one run at a time"
+                     TIMEOUT 300)
+
 # `mpirun -np 2 runout map` against the serial run: identical rasters and envelopes (only
 # when the build has MPI and CMake found mpiexec).
 if(RUNOUT_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

@@ -4,11 +4,12 @@
 #  - every file is written, one row per variant, the finest variant is the reference and its
 #    own errors are exactly 0 (it is compared with itself: no tolerance needed);
 #  - a second call reuses the three finished variants (same digests) and gives the same errors;
+#  - with two variants at once (--jobs 2) the errors are the same as one after another;
 #  - a bad key or value: a message naming the --vary argument, a non-zero exit, nothing written.
 # Usage: study.sh RUNOUT SCENARIO OUTDIR
 set -uo pipefail
 runout=$1 scenario=$2 out=$3
-rm -rf "$out" "$out.bad" "$out.err"
+rm -rf "$out" "$out.bad" "$out.err" "$out.jobs"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 vary='materials.soil.dmin_m,materials.soil.dmax_m=0.4:0.6,0.25:0.4,0.3:0.5'
 
@@ -50,6 +51,15 @@ reused=$(grep -c 'finished earlier with the same inputs, reused' "$out.err")
 e=$(col front_error_m)
 diff <(cut -d, -f"$e"- "$out.first.csv" | tail -n +3) <(cut -d, -f"$e"- "$out/study.csv" | tail -n +3) \
   || fail "errors differ after reuse"
+
+# The variants two at a time (--jobs 2): the same errors as one after another, and the
+# report says how they ran (their wall times shared the machine).
+"$runout" study "$scenario" --vary "$vary" --out "$out.jobs" --threads 2 --jobs 2 --quiet > /dev/null 2> "$out.err" \
+  || { cat "$out.err" >&2; fail "study --jobs 2 failed"; }
+grep -q '"runs_at_once": 2' "$out.jobs/study.json" || fail "study.json does not say 2 runs at once"
+grep -q 'Threads: 1 per run, 2 runs side by side' "$out.jobs/study.md" || fail "study.md does not say how the runs went"
+diff <(cut -d, -f"$e"- "$out.first.csv" | tail -n +3) <(cut -d, -f"$e"- "$out.jobs/study.csv" | tail -n +3) \
+  || fail "errors differ between one variant at a time and two at once"
 
 # Bad key: the scenario's suggestion, the argument named, exit non-zero, nothing written.
 "$runout" study "$scenario" --vary 'run.dt_safty=0.5' --out "$out.bad" 2> "$out.err"
