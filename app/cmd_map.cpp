@@ -518,8 +518,9 @@ void add_map_command(CLI::App& app) {
       "map",
       "hazard maps from per-transect envelopes (DIR/<id>/envelopes.csv, made by `runout run`, "
       "or here first): COG rasters, runout_extent.gpkg, map.png, QGIS styles; with [ensemble], "
-      "per-cell probabilities of exceeding each intensity class (docs/maps.md). Under "
-      "`mpirun -np N` the transect runs are spread over the N ranks");
+      "per-cell probabilities of exceeding each intensity class (docs/maps.md). The transects "
+      "run first go side by side, one per thread (--jobs); under `mpirun -np N` they are "
+      "spread over the N ranks");
   cmd->add_option("scenario", a->map.scenario,
                   "scenario file (TOML; transects with dem + lines are mapped, options in [map], "
                   "members in [ensemble])")

@@ -6,10 +6,22 @@
 
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace runout::io::plot {
+
+/// Held while a set of figures is drawn, so that one thread of the process draws at a time.
+/// Transect runs go side by side in a batch (app/batch/transect_batch.hpp), and with two
+/// drawing at once ThreadSanitizer reported races inside libcairo (on blocks one thread
+/// allocated and the other wrote, likely cairo's lock-free pools of freed objects, which an
+/// uninstrumented library hides from it); figures are a small part of a run, so they are
+/// drawn one set at a time rather than trusted.
+inline std::mutex& drawing_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 struct Rgb {
   double r = 0, g = 0, b = 0;

@@ -720,6 +720,7 @@ std::vector<std::string> write_run_figures(const scenario::Scenario& sc, const T
                                            const std::filesystem::path& dir) {
   std::vector<std::string> names;
   if (!r.recorder) return names;
+  const std::lock_guard<std::mutex> lock(plot::drawing_mutex());
   const Recorder& rec = *r.recorder;
   if (!rec.snapshots().empty()) {
     fig4(sc, r, dir / "fig4_deformation.png");
