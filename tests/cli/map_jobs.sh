@@ -13,6 +13,8 @@ runout=$1 scenario=$2 out=$3
 rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=map_compare.sh
+source "$(dirname "$0")/map_compare.sh"
 
 "$runout" map "$scenario" --out "$out/serial" --threads 1 > "$out/serial.log" 2>&1 \
   || { cat "$out/serial.log" >&2; fail "runout map --threads 1 failed"; }
@@ -26,22 +28,14 @@ started_before_first_end=$(awk '/running it$/ { n++ } / particles, / { print n; 
 [[ ${started_before_first_end:-0} -ge 2 ]] \
   || { cat "$out/jobs.log" >&2; fail "the runs did not overlap ($started_before_first_end started before the first ended)"; }
 
-n=0
-for f in "$out"/serial/*.tif "$out"/serial/*/envelopes.csv "$out"/serial/ensemble/*/*/envelopes.csv; do
-  g=$out/jobs/${f#"$out"/serial/}
-  [[ -f $g ]] || fail "the --jobs 2 run has no ${g#"$out"/}"
-  cmp -s "$f" "$g" || fail "${f#"$out"/serial/} differs between one run at a time and two at once"
-  n=$((n + 1))
-done
-[[ $n -ge 13 ]] || fail "only $n files compared (expected 9 rasters + 4 envelopes at least)"
-diff <(grep -v '"wall_s"' "$out/serial/map.json") <(grep -v '"wall_s"' "$out/jobs/map.json") \
-  || fail "map.json differs between one run at a time and two at once"
+same_maps "$out/serial" "$out/jobs" "--jobs 2 run"
+n=$compared
 
 # Auto: on 2 threads, two at once as well; the same maps.
 "$runout" map "$scenario" --out "$out/auto" --threads 2 > "$out/auto.log" 2>&1 \
   || { cat "$out/auto.log" >&2; fail "runout map --threads 2 failed"; }
 grep -q '^2 transect runs at once, 1 thread each$' "$out/auto.log" || fail "auto did not run 2 at once on 2 threads"
-cmp -s "$out/serial/deposit_depth.tif" "$out/auto/deposit_depth.tif" || fail "auto: deposit_depth.tif differs"
+same_maps "$out/serial" "$out/auto" "run with the default --jobs on 2 threads"
 
 # A bad --jobs value is refused by name.
 if "$runout" map "$scenario" --out "$out/bad" --jobs -1 > "$out/bad.log" 2>&1; then fail "--jobs -1 accepted"; fi

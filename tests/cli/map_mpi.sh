@@ -12,6 +12,8 @@ runout=$1 mpiexec=$2 scenario=$3 out=$4
 rm -rf "$out"
 mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=map_compare.sh
+source "$(dirname "$0")/map_compare.sh"
 # CI runs as root; Open MPI refuses that unless told. --oversubscribe: 2 ranks even where
 # fewer slots are detected.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -29,17 +31,9 @@ mpi_env=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 
 grep -q '^\[rank 0/2\] .*running it' "$out/mpi.log" || fail "rank 0 ran no transect"
 grep -q '^\[rank 1/2\] .*running it' "$out/mpi.log" || fail "rank 1 ran no transect"
-n=0
-for f in "$out"/serial/*.tif "$out"/serial/*/envelopes.csv "$out"/serial/ensemble/*/*/envelopes.csv; do
-  g=$out/mpi/${f#"$out"/serial/}
-  [[ -f $g ]] || fail "the MPI run has no ${g#"$out"/}"
-  cmp -s "$f" "$g" || fail "${f#"$out"/serial/} differs between the serial and the 2-rank run"
-  n=$((n + 1))
-done
-[[ $n -ge 13 ]] || fail "only $n files compared (expected 9 rasters + 4 envelopes at least)"
+same_maps "$out/serial" "$out/mpi" "2-rank run"
+n=$compared
 [[ -f $out/serial/exceedance_strong.tif ]] || fail "no exceedance raster"
-diff <(grep -v '"wall_s"' "$out/serial/map.json") <(grep -v '"wall_s"' "$out/mpi/map.json") \
-  || fail "map.json differs between the serial and the 2-rank run"
 
 # A bad scenario under mpirun: every rank reports it and the job ends non-zero, promptly.
 printf '[site]\nname = "bad"\n[run]\nduration_s = -1\n' > "$out/bad.toml"
