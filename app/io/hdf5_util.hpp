@@ -22,6 +22,15 @@ inline std::recursive_mutex& file_mutex() {
   return m;
 }
 
+// Creation properties of every dataset the project writes: no creation and modification
+// times in the object headers, so that the same inputs give the same bytes (HDF5 records
+// them by default; two runs of one scenario a second apart differed only there).
+inline H5::DSetCreatPropList untimed_dataset() {
+  H5::DSetCreatPropList p;
+  H5Pset_obj_track_times(p.getId(), false);
+  return p;
+}
+
 // Runs f; an H5::Exception (not a std::exception) becomes an IoError naming the file and
 // what was being done.
 template <class F>
@@ -58,7 +67,7 @@ void put_dataset(H5::Group& g, const char* name, const std::vector<T>& v,
                  const H5::PredType& file_type, const H5::PredType& mem_type, const char* unit,
                  const std::string& description) {
   const hsize_t dims[1] = {v.size()};
-  H5::DataSet ds = g.createDataSet(name, file_type, H5::DataSpace(1, dims));
+  H5::DataSet ds = g.createDataSet(name, file_type, H5::DataSpace(1, dims), untimed_dataset());
   if (!v.empty()) ds.write(v.data(), mem_type);
   put_string(ds, "unit", unit);
   put_string(ds, "description", description);

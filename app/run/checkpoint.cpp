@@ -38,7 +38,7 @@ class H5State final : public core::StateVisitor {
   void io(const char* name, std::vector<T>& v) {
     if (!load_) {
       const hsize_t dims[1] = {v.size()};
-      H5::DataSet ds = g_.createDataSet(name, h5_type<T>(), H5::DataSpace(1, dims));
+      H5::DataSet ds = g_.createDataSet(name, h5_type<T>(), H5::DataSpace(1, dims), io::h5::untimed_dataset());
       if (!v.empty()) ds.write(v.data(), h5_type<T>());
       return;
     }

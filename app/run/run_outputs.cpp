@@ -241,7 +241,8 @@ void dataset(H5::Group& g, const char* name, const std::vector<T>& v, const H5::
 void dataset2(H5::Group& g, const char* name, const std::vector<double>& v, hsize_t cols,
               const char* unit, const std::string& what) {
   const hsize_t dims[2] = {v.size() / cols, cols};
-  H5::DataSet ds = g.createDataSet(name, H5::PredType::IEEE_F64LE, H5::DataSpace(2, dims));
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::IEEE_F64LE, H5::DataSpace(2, dims),
+                                   io::h5::untimed_dataset());
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
   io::h5::put_string(ds, "unit", unit);
   io::h5::put_string(ds, "description", what);

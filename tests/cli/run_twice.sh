@@ -15,7 +15,9 @@ done
 diff <(grep -v 'wall_s"' "$out/1/summary.json") <(grep -v 'wall_s"' "$out/2/summary.json") \
   || fail "summary.json differs between two runs of the same scenario"
 grep -q '"front_station_m"' "$out/1/summary.json" || fail "summary.json holds no transect result"
-for f in envelopes.csv series.csv; do
+# run.h5 too: its datasets record no creation times (io::h5::untimed_dataset()), so the same
+# numbers are the same bytes.
+for f in envelopes.csv series.csv run.h5; do
   cmp "$out/1/tiny/$f" "$out/2/tiny/$f" || fail "$f differs between two runs"
 done
 echo "run twice: identical summary.json and results"
