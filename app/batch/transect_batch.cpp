@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -28,13 +29,21 @@ namespace {
 
 // Each message is one line in one write (fmt::print), not several: the ranks of an MPI job
 // share stderr, and with one write per piece their lines were interleaved mid-line.
-JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet) {
+// Whether the job's folder holds a finished result with the same inputs (run::finished_with).
+bool finished(const TransectJob& job) {
+  nlohmann::json done;
+  return run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done);
+}
+
+// `known_finished`: finished(job), when the caller has it (else it is found here, where an
+// exception fails this job alone).
+JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet,
+                   std::optional<bool> known_finished) {
   JobOutcome out;
   out.ran_here = true;
   const std::string head = prefix + job.label;
   try {
-    nlohmann::json done;
-    if (run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done)) {
+    if (known_finished ? *known_finished : finished(job)) {
       if (!quiet) fmt::print(stderr, "{}: finished earlier with the same inputs, reused\n", head);
       out.ok = out.reused = true;
       return out;
@@ -119,27 +128,30 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   // This rank's jobs, in job order, and how many of them go at once: those still to run
   // (not finished with the same inputs) decide, with the largest one's memory.
   std::vector<std::size_t> own;
+  std::vector<std::optional<bool>> done(jobs.size());  // finished(); unknown if that threw
   std::size_t pending = 0;
   double job_bytes = 0.0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!r.owns(i)) continue;
     own.push_back(i);
-    nlohmann::json done;
-    if (run::finished_with(jobs[i].dir, run::run_digest(*jobs[i].scenario, jobs[i].input.id), done))
-      continue;
+    try {
+      done[i] = finished(jobs[i]);
+    } catch (const std::exception&) {  // run_one finds it again and reports it as this job's
+    }
+    if (done[i].value_or(false)) continue;
     ++pending;
     if (requested_jobs != 1)
       job_bytes = std::max(job_bytes, app::estimated_run_bytes(*jobs[i].scenario, jobs[i].input));
   }
   const int threads = omp_get_max_threads();
+  const double available = requested_jobs == 1 ? 0.0 : available_memory_bytes();
   const Concurrency c =
       requested_jobs == 1 ? Concurrency{1, threads, false}
-                          : choose_concurrency(requested_jobs, threads, pending, job_bytes,
-                                               available_memory_bytes());
+                          : choose_concurrency(requested_jobs, threads, pending, job_bytes, available);
   if (used != nullptr) *used = c;
   if (c.jobs == 1) {
     for (const std::size_t i : own) {
-      out[i] = run_one(jobs[i], prefix, quiet);
+      out[i] = run_one(jobs[i], prefix, quiet, done[i]);
       out[i].rank = r.rank;
     }
   } else {
@@ -147,7 +159,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
       fmt::print(stderr, "{}{} transect runs at once, {} thread{} each{}\n", prefix, c.jobs,
                  c.threads_per_job, c.threads_per_job == 1 ? "" : "s",
                  c.memory_bound ? fmt::format(" (memory: about {:.0f} MB a run, {:.0f} MB available)",
-                                              job_bytes / 1e6, available_memory_bytes() / 1e6)
+                                              job_bytes / 1e6, available / 1e6)
                                 : "");
     // Workers take the next job in order as they finish one. Each worker's OpenMP regions
     // are its own team (an OpenMP thread count is per thread, so each sets its own); only
@@ -158,7 +170,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
       for (std::size_t k = next++; k < own.size(); k = next++) {
         const std::size_t i = own[k];
         try {
-          out[i] = run_one(jobs[i], prefix, quiet);
+          out[i] = run_one(jobs[i], prefix, quiet, done[i]);
         } catch (...) {  // run_one reports std::exception itself; anything else ends here
           out[i] = JobOutcome{};
           out[i].ran_here = true;
