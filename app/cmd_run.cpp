@@ -1,12 +1,12 @@
-// `runout run SCENARIO --out DIR [--threads N] [--resume] [--transect ID]`: prepare, settle,
-// trigger and simulate each transect of the scenario; per transect a folder with
+// `runout run SCENARIO --out DIR [--threads N] [--jobs N] [--resume] [--transect ID]`:
+// prepare, settle, trigger and simulate each transect of the scenario, several at once when
+// there are threads for them (app/batch/transect_batch.hpp); per transect a folder with
 // envelopes.csv, series.csv, run.h5 + run.xdmf, figures and transect.json; then
 // summary.json over all of them (docs/outputs.md). A transect that fails is reported and
 // the others still run; the exit status is then non-zero.
 #include "app/cmd_run.hpp"
 
 #include <omp.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/batch/transect_batch.hpp"
 #include "app/limits.hpp"
 #include "app/output_files.hpp"
 #include "app/run/run_outputs.hpp"
@@ -31,56 +32,12 @@ struct RunOptions {
   std::string scenario;
   std::string out;
   int threads = 0;
+  int jobs = 0;  ///< transects at once (batch::choose_concurrency); 0 = auto
   bool resume = false;
   std::vector<std::string> only;
   std::uint64_t stop_after_steps = 0;
   double checkpoint_every_s = -1.0;
   bool quiet = false;
-};
-
-std::string clock_text(double s) {
-  if (s < 0) return "--:--";
-  const auto t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60)
-                   : fmt::format("{:d}:{:02d}", t / 60, t % 60);
-}
-
-// A progress bar on a terminal, plain lines (at most one every 10 s) otherwise.
-class ProgressSink {
- public:
-  explicit ProgressSink(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
-  void operator()(const run::Progress& p) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (p.stage != "running") {
-      end_line();
-      std::cerr << p.transect << ": " << p.stage << "\n";
-      return;
-    }
-    const double frac = p.duration_s > 0 ? std::min(1.0, p.t_s / p.duration_s) : 0.0;
-    if (tty_) {
-      const int width = 30, full = static_cast<int>(frac * width);
-      std::cerr << "\r" << p.transect << " [" << std::string(full, '#')
-                << std::string(width - full, '-') << "] "
-                << fmt::format("t = {:.1f}/{:.0f} s, {:.0f} steps/s, ETA {}   ", p.t_s,
-                               p.duration_s, p.steps_per_s, clock_text(p.eta_s))
-                << std::flush;
-      open_line_ = true;
-    } else if (std::chrono::duration<double>(now - last_).count() >= 10.0) {
-      std::cerr << fmt::format("{}: t = {:.1f} of {:.0f} s, {:.0f} steps/s, ETA {}\n",
-                               p.transect, p.t_s, p.duration_s, p.steps_per_s, clock_text(p.eta_s));
-      last_ = now;
-    }
-  }
-  void end_line() {
-    if (open_line_) std::cerr << "\n";
-    open_line_ = false;
-  }
-
- private:
-  bool quiet_, tty_;
-  bool open_line_ = false;
-  std::chrono::steady_clock::time_point last_{};
 };
 
 int run_all(const RunOptions& o) {
@@ -101,47 +58,31 @@ int run_all(const RunOptions& o) {
   // written (app/limits.hpp); the output folder is made only after this check.
   check_run_limits(sc, inputs);
   make_output_dir(out);
-  ProgressSink sink(o.quiet);
+  auto scenario = std::make_shared<const scenario::Scenario>(sc);
+  std::vector<batch::TransectJob> jobs;
+  for (const run::TransectInput& in : inputs)
+    jobs.push_back({"transect " + in.id, scenario, in, out / in.id});
+  batch::JobControl control;
+  control.reuse = o.resume;
+  control.checkpoint_every_s = o.checkpoint_every_s;
+  control.stop_after_steps = o.stop_after_steps;
+  batch::Concurrency used;
+  const std::vector<batch::JobOutcome> outcomes =
+      batch::run_transect_jobs(jobs, o.quiet, o.jobs, &used, control);
   nlohmann::json summary = {{"scenario", sc.file.string()}, {"site", sc.site.name},
-                            {"runout", "0.1.0"}, {"threads", omp_get_max_threads()},
+                            {"runout", "0.1.0"}, {"threads", used.threads_per_job},
+                            {"runs_at_once", used.jobs},
                             {"transects", nlohmann::json::array()},
                             {"failures", nlohmann::json::array()}};
   bool incomplete = false;
-  for (const run::TransectInput& in : inputs) {
-    const std::filesystem::path dir = out / in.id;
-    nlohmann::json done;
-    if (o.resume && run::finished_with(dir, run::run_digest(sc, in.id), done)) {
-      std::cerr << in.id << ": finished earlier, reused\n";
-      summary["transects"].push_back(done);
-      continue;
-    }
-    try {
-      make_output_dir(dir);
-      run::RunControl rc;
-      rc.resume = o.resume;
-      rc.progress = [&](const run::Progress& p) { sink(p); };
-      rc.checkpoint_every_s = o.checkpoint_every_s;
-      rc.stop_after_steps = o.stop_after_steps;
-      const run::TransectRun r = run::run_transect(sc, in, dir, rc);
-      sink.end_line();
-      if (!r.complete) {
-        std::cerr << in.id << ": stopped after " << r.steps << " steps (--stop-after-steps); "
-                  << "checkpoint written, continue with --resume\n";
-        incomplete = true;
-        continue;
-      }
-      nlohmann::json j = run::write_transect_outputs(sc, r, dir);
-      std::error_code ec;
-      std::filesystem::remove(dir / "checkpoint.h5", ec);
-      std::cerr << fmt::format("{}: {} particles, {} steps, {:.1f} s simulated ({}), {:.1f} s wall\n",
-                               in.id, r.slope.particles.size(), r.steps, r.simulated_s,
-                               r.stop_reason, r.wall_s);
-      summary["transects"].push_back(j);
-    } catch (const std::exception& e) {
-      sink.end_line();
-      std::cerr << "runout: transect " << in.id << " failed: " << e.what() << "\n";
-      summary["failures"].push_back({{"transect", in.id}, {"error", e.what()}});
-    }
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const batch::JobOutcome& oc = outcomes[i];
+    if (oc.stopped)
+      incomplete = true;
+    else if (oc.ok)
+      summary["transects"].push_back(oc.result);
+    else
+      summary["failures"].push_back({{"transect", jobs[i].input.id}, {"error", oc.error}});
   }
   summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (incomplete) return 3;
@@ -182,6 +123,11 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "output folder (default: the scenario's output.directory)");
   cmd->add_option("--threads", o->threads, "OpenMP threads (0 = the scenario's run.threads, else all)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--jobs", o->jobs,
+                  "transects run at once, each on threads / jobs OpenMP threads; 0 = auto: one "
+                  "per thread, at most the transects to run, fewer if memory is short. The "
+                  "results do not depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--resume", o->resume,
                 "reuse finished transects and continue interrupted ones from their last "

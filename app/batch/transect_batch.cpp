@@ -35,44 +35,100 @@ bool finished(const TransectJob& job) {
   return run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done);
 }
 
+std::string clock_text(double s) {
+  if (s < 0) return "--:--";
+  const auto t = static_cast<long>(s + 0.5);
+  return t >= 3600 ? fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60)
+                   : fmt::format("{:d}:{:02d}", t / 60, t % 60);
+}
+
+// One run's progress on stderr: each stage on a line; while it runs, a bar redrawn in place
+// when `bar` (a terminal, the run alone), else a line at most every 10 s.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(std::string head, bool quiet, bool bar)
+      : head_(std::move(head)), quiet_(quiet), bar_(bar) {}
+  void operator()(const run::Progress& p) {
+    if (quiet_) return;
+    if (p.stage != "running") {
+      end_line();
+      fmt::print(stderr, "{}: {}\n", head_, p.stage);
+      return;
+    }
+    const double frac = p.duration_s > 0 ? std::min(1.0, p.t_s / p.duration_s) : 0.0;
+    const auto now = std::chrono::steady_clock::now();
+    if (bar_) {
+      const int width = 30, full = static_cast<int>(frac * width);
+      fmt::print(stderr, "\r{} [{}{}] t = {:.1f}/{:.0f} s, {:.0f} steps/s, ETA {}   ", head_,
+                 std::string(full, '#'), std::string(width - full, '-'), p.t_s, p.duration_s,
+                 p.steps_per_s, clock_text(p.eta_s));
+      std::fflush(stderr);
+      open_line_ = true;
+    } else if (std::chrono::duration<double>(now - last_).count() >= 10.0) {
+      fmt::print(stderr, "{}: t = {:.1f} of {:.0f} s, {:.0f} steps/s, ETA {}\n", head_, p.t_s,
+                 p.duration_s, p.steps_per_s, clock_text(p.eta_s));
+      last_ = now;
+    }
+  }
+  void end_line() {
+    if (open_line_) fmt::print(stderr, "\n");
+    open_line_ = false;
+  }
+
+ private:
+  std::string head_;
+  bool quiet_, bar_;
+  bool open_line_ = false;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 // `known_finished`: finished(job), when the caller has it (else it is found here, where an
-// exception fails this job alone).
+// exception fails this job alone). `bar`: the progress as a bar (ProgressPrinter).
 JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet,
-                   std::optional<bool> known_finished) {
+                   std::optional<bool> known_finished, const JobControl& control, bool bar) {
   JobOutcome out;
   out.ran_here = true;
   const std::string head = prefix + job.label;
+  ProgressPrinter progress(head, quiet, bar);
   try {
-    if (known_finished ? *known_finished : finished(job)) {
-      if (!quiet) fmt::print(stderr, "{}: finished earlier with the same inputs, reused\n", head);
-      out.ok = out.reused = true;
-      return out;
+    if (control.reuse) {
+      nlohmann::json done;
+      const bool reuse = known_finished && !*known_finished
+                             ? false
+                             : run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done);
+      if (reuse) {
+        if (!quiet) fmt::print(stderr, "{}: finished earlier with the same inputs, reused\n", head);
+        out.ok = out.reused = true;
+        out.result = std::move(done);
+        return out;
+      }
+      if (!quiet) fmt::print(stderr, "{}: not simulated yet (or with other inputs): running it\n", head);
     }
-    if (!quiet) fmt::print(stderr, "{}: not simulated yet (or with other inputs): running it\n", head);
     app::make_output_dir(job.dir);
     run::RunControl rc;
-    rc.resume = true;  // a checkpoint with the same inputs is continued
-    auto last = std::chrono::steady_clock::now();
-    rc.progress = [&](const run::Progress& p) {
-      if (quiet) return;
-      const auto now = std::chrono::steady_clock::now();
-      if (p.stage != "running") {
-        fmt::print(stderr, "{}: {}\n", head, p.stage);
-      } else if (std::chrono::duration<double>(now - last).count() >= 10.0) {
-        fmt::print(stderr, "{}: t = {:.1f} of {:.0f} s\n", head, p.t_s, p.duration_s);
-        last = now;
-      }
-    };
+    rc.resume = control.reuse;  // a checkpoint with the same inputs is continued
+    rc.checkpoint_every_s = control.checkpoint_every_s;
+    rc.stop_after_steps = control.stop_after_steps;
+    rc.progress = [&](const run::Progress& p) { progress(p); };
     const run::TransectRun r = run::run_transect(*job.scenario, job.input, job.dir, rc);
-    run::write_transect_outputs(*job.scenario, r, job.dir);
+    progress.end_line();
+    if (!r.complete) {
+      out.stopped = true;
+      if (!quiet)
+        fmt::print(stderr, "{}: stopped after {} steps (--stop-after-steps); checkpoint written, "
+                           "continue with --resume\n", head, r.steps);
+      return out;
+    }
+    out.result = run::write_transect_outputs(*job.scenario, r, job.dir);
     std::error_code ec;
     std::filesystem::remove(job.dir / "checkpoint.h5", ec);
     out.ok = true;
     out.wall_s = r.wall_s;
     if (!quiet)
-      fmt::print(stderr, "{}: {} particles, {:.1f} s simulated ({}), {:.1f} s wall\n", head,
-                 r.slope.particles.size(), r.simulated_s, r.stop_reason, r.wall_s);
+      fmt::print(stderr, "{}: {} particles, {} steps, {:.1f} s simulated ({}), {:.1f} s wall\n", head,
+                 r.slope.particles.size(), r.steps, r.simulated_s, r.stop_reason, r.wall_s);
   } catch (const std::exception& e) {
+    progress.end_line();
     out.error = e.what();
     fmt::print(stderr, "runout: {} failed: {}\n", head, e.what());
   }
@@ -114,7 +170,8 @@ double available_memory_bytes() {
 }
 
 std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, bool quiet,
-                                          int requested_jobs, Concurrency* used) {
+                                          int requested_jobs, Concurrency* used,
+                                          const JobControl& control) {
   const Ranks r = ranks();
   const std::string prefix = r.size > 1 ? fmt::format("[rank {}/{}] ", r.rank, r.size) : "";
   // No rank writes before every rank has made its list. Callers list from the files there
@@ -129,29 +186,39 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   // (not finished with the same inputs) decide, with the largest one's memory.
   std::vector<std::size_t> own;
   std::vector<std::optional<bool>> done(jobs.size());  // finished(); unknown if that threw
-  std::size_t pending = 0;
-  double job_bytes = 0.0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!r.owns(i)) continue;
     own.push_back(i);
+    if (!control.reuse) {
+      done[i] = false;
+      continue;
+    }
     try {
       done[i] = finished(jobs[i]);
     } catch (const std::exception&) {  // run_one finds it again and reports it as this job's
     }
-    if (done[i].value_or(false)) continue;
-    ++pending;
-    if (requested_jobs != 1)
-      job_bytes = std::max(job_bytes, app::estimated_run_bytes(*jobs[i].scenario, jobs[i].input));
   }
+  std::vector<std::size_t> pending_jobs;
+  for (const std::size_t i : own)
+    if (!done[i].value_or(false)) pending_jobs.push_back(i);
+  const std::size_t pending = pending_jobs.size();
   const int threads = omp_get_max_threads();
-  const double available = requested_jobs == 1 ? 0.0 : available_memory_bytes();
+  // The memory estimate matters only to the automatic count, and only if it could be > 1.
+  double job_bytes = 0.0, available = 0.0;
+  if (requested_jobs == 0 && std::min<std::size_t>(static_cast<std::size_t>(threads), pending) > 1) {
+    for (const std::size_t i : pending_jobs)
+      job_bytes = std::max(job_bytes, app::estimated_run_bytes(*jobs[i].scenario, jobs[i].input));
+    available = available_memory_bytes();
+  }
   const Concurrency c =
       requested_jobs == 1 ? Concurrency{1, threads, false}
                           : choose_concurrency(requested_jobs, threads, pending, job_bytes, available);
   if (used != nullptr) *used = c;
+  // A bar only where it can be redrawn alone: one run at a time, one process, a terminal.
+  const bool bar = c.jobs == 1 && r.size == 1 && isatty(fileno(stderr)) != 0;
   if (c.jobs == 1) {
     for (const std::size_t i : own) {
-      out[i] = run_one(jobs[i], prefix, quiet, done[i]);
+      out[i] = run_one(jobs[i], prefix, quiet, done[i], control, bar);
       out[i].rank = r.rank;
     }
   } else {
@@ -170,7 +237,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
       for (std::size_t k = next++; k < own.size(); k = next++) {
         const std::size_t i = own[k];
         try {
-          out[i] = run_one(jobs[i], prefix, quiet, done[i]);
+          out[i] = run_one(jobs[i], prefix, quiet, done[i], control, false);
         } catch (...) {  // run_one reports std::exception itself; anything else ends here
           out[i] = JobOutcome{};
           out[i].ran_here = true;
@@ -194,7 +261,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   nlohmann::json mine = nlohmann::json::array();
   for (const std::size_t i : own)
     mine.push_back({{"job", i}, {"ok", out[i].ok}, {"reused", out[i].reused},
-                    {"wall_s", out[i].wall_s}, {"error", out[i].error}});
+                    {"stopped", out[i].stopped}, {"wall_s", out[i].wall_s}, {"error", out[i].error}});
   // Every rank's outcomes to rank 0 (this also waits for every rank to finish its jobs).
   const std::vector<std::string> all = gather_to_root(mine.dump());
   for (std::size_t k = 0; k < all.size(); ++k) {
@@ -207,6 +274,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
       JobOutcome& o = out[i];
       o.ok = j.at("ok");
       o.reused = j.at("reused");
+      o.stopped = j.at("stopped");
       o.wall_s = j.at("wall_s");
       o.error = j.at("error");
       o.rank = static_cast<int>(k);

@@ -51,6 +51,15 @@ add_test(NAME cli.run_batch_with_a_failing_transect
                  ${CMAKE_CURRENT_BINARY_DIR}/run_batch)
 set_tests_properties(cli.run_batch_with_a_failing_transect PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "failure reported")
+# `runout run` with two transects at once: the same results as one at a time; stop, resume
+# and reuse two at a time; failures beside a good transect reported (run_jobs.sh).
+add_test(NAME cli.run_with_two_transects_at_once_matches_one_at_a_time
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jobs.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_map.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_batch.toml ${CMAKE_CURRENT_BINARY_DIR}/run_jobs)
+set_tests_properties(cli.run_with_two_transects_at_once_matches_one_at_a_time PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "identical to one at a time"
+                     TIMEOUT 300)
 # Sizes that would exhaust memory are refused before any work (app/limits.hpp): particles of
 # `run`, `prepare` and `calibrate`, snapshot bytes of `run`; the message names the option.
 add_test(NAME cli.limits_refused_up_front
