@@ -4,6 +4,7 @@
 #include "app/cmd_map.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -429,7 +430,16 @@ int run_map_batch(const BatchArgs& args) {
   const std::vector<ensemble::Member> members = ensemble::members_of(sc);
 
   const int threads = a.threads > 0 ? a.threads : sc.run.threads;
-  if (threads > 0) omp_set_num_threads(threads);
+  if (threads > 0) {
+    omp_set_num_threads(threads);
+  } else if (rk.node_size > 1 && std::getenv("OMP_NUM_THREADS") == nullptr) {
+    // No thread count given: the ranks on this machine share its cores, so that N ranks do
+    // not each start a run per core. Open MPI's default binding already gives each rank
+    // its own core (OpenMP then counts 1); with --bind-to none each would see them all.
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const int share = static_cast<int>(std::max(1L, cores / rk.node_size));
+    omp_set_num_threads(std::min(omp_get_max_threads(), share));
+  }
   auto base = std::make_shared<const scenario::Scenario>(sc);
 
   // The jobs: the scenario's mapped lines, then each member's; a member's transect whose

@@ -26,6 +26,7 @@ class MpiSession {
 struct Ranks {
   int rank = 0;
   int size = 1;
+  int node_size = 1;  ///< ranks on this machine (MPI_COMM_TYPE_SHARED), who share its memory
   bool mpi = false;  ///< MPI was started (launched by mpirun, MPI built in)
   [[nodiscard]] bool root() const { return rank == 0; }
   /// Whether job `index` of a list is run here: round robin, job i on rank i mod size.

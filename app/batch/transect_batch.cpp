@@ -208,7 +208,8 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   if (requested_jobs == 0 && std::min<std::size_t>(static_cast<std::size_t>(threads), pending) > 1) {
     for (const std::size_t i : pending_jobs)
       job_bytes = std::max(job_bytes, app::estimated_run_bytes(*jobs[i].scenario, jobs[i].input));
-    available = available_memory_bytes();
+    // The ranks on this machine share its memory: each counts on its part.
+    available = available_memory_bytes() / std::max(1, r.node_size);
   }
   const Concurrency c =
       requested_jobs == 1 ? Concurrency{1, threads, false}

@@ -4,7 +4,8 @@
 # for the member that differs from it), once serially and once with `mpirun -np 2`, gives
 # byte-identical rasters, envelopes and map.json. Each transect's numbers depend only on its
 # inputs and the thread count (1 here), not on the rank that runs it, so any difference is a
-# bug. Also checks that both ranks did run transects, and that a failed rank's error ends
+# bug. Also checks that both ranks did run transects, that unbound ranks without a thread
+# count share the cores instead of each taking them all, and that a failed rank's error ends
 # the job with a non-zero status instead of leaving the other rank waiting.
 # Usage: map_mpi.sh RUNOUT MPIEXEC SCENARIO OUTDIR
 set -uo pipefail
@@ -34,6 +35,21 @@ grep -q '^\[rank 1/2\] .*running it' "$out/mpi.log" || fail "rank 1 ran no trans
 same_maps "$out/serial" "$out/mpi" "2-rank run"
 n=$compared
 [[ -f $out/serial/exceedance_strong.tif ]] || fail "no exceedance raster"
+
+# No thread count anywhere (no --threads, no run.threads, no OMP_NUM_THREADS) and no binding
+# (--bind-to none: each rank sees every core): the two ranks share the cores, one run at a
+# time each, not a run per core each (4 runs on 2 cores); the same maps.
+data=$(cd "$(dirname "$scenario")" && pwd)
+sed -e '/^threads = /d' -e "s|\"\.\./|\"$data/../|" "$scenario" > "$out/no_threads.toml"
+grep -q '^threads' "$out/no_threads.toml" && fail "the scenario copy still sets run.threads"
+"$runout" map "$out/no_threads.toml" --out "$out/serial_copy" --threads 1 > "$out/serial_copy.log" 2>&1 \
+  || { cat "$out/serial_copy.log" >&2; fail "serial runout map of the scenario's copy failed"; }
+(unset OMP_NUM_THREADS; "${mpi_env[@]}" "${mpi[@]}" --bind-to none "$runout" map "$out/no_threads.toml" \
+   --out "$out/unbound" > "$out/unbound.log" 2>&1) \
+  || { cat "$out/unbound.log" >&2; fail "mpirun --bind-to none runout map without a thread count failed"; }
+grep -q 'runs at once' "$out/unbound.log" \
+  && { cat "$out/unbound.log" >&2; fail "unbound ranks without a thread count each ran several runs at once"; }
+same_maps "$out/serial_copy" "$out/unbound" "2-rank run without binding or thread count"
 
 # A bad scenario under mpirun: every rank reports it and the job ends non-zero, promptly.
 printf '[site]\nname = "bad"\n[run]\nduration_s = -1\n' > "$out/bad.toml"
