@@ -27,6 +27,7 @@ add_library(runout_app STATIC
   run/run_figures.cpp
   run/run_outputs.cpp
   run/run_transect.cpp
+  run/static_watch.cpp
   run/transect_setup.cpp
   run/trigger.cpp
   study/study.cpp

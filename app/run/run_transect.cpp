@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/run/checkpoint.hpp"
+#include "app/run/static_watch.hpp"
 #include "app/run/trigger.hpp"
 
 namespace runout::run {
@@ -183,6 +184,7 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   ro.source_toe_m = su.slope.erodible_bed_m > 0.0 ? su.slope.erodible_to_m : su.slope.x_end_m;
 
   CheckpointHeader h;
+  StaticWatch still(sc.run.stop_static_s);  // restored with the checkpoint when resumed
   if (!r.resumed) {
     r.recorder.emplace(ro, r.slope.ground, sim.particles());
     h.digest = digest;
@@ -203,6 +205,7 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
     read_checkpoint(ckpt, [&](core::StateVisitor& v) {
       sim.visit_state(v);
       r.recorder->visit_state(v);
+      still.visit_state(v);
     });
     r.slope.particles.x = r.recorder->x0();  // the pre-trigger state, by id
     r.slope.particles.y = r.recorder->y0();
@@ -254,6 +257,7 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
     write_checkpoint(ckpt, h, [&](core::StateVisitor& v) {
       sim.visit_state(v);
       rec.visit_state(v);
+      still.visit_state(v);
     });
     last_ckpt = Clock::now();
   };
@@ -303,6 +307,12 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
       if (quiet >= kQuietRecords) {
         r.stop_reason = "at rest";
         rec.snapshot(sim, t_after());  // the deposit
+        break;
+      }
+      if (still.is_static(step, dt, t_after() >= 1.0 && !trigger.ramping(t_after()),
+                          rec.series().flowing.back(), rec.series().bonds.back(), sim.particles())) {
+        r.stop_reason = "static";
+        rec.snapshot(sim, t_after());
         break;
       }
       if ((step / every) % 10 == 0) {

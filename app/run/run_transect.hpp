@@ -49,7 +49,7 @@ struct TransectRun {
   std::uint64_t steps = 0;           ///< after the trigger
   double dt_s = 0.0;
   double simulated_s = 0.0;          ///< after the trigger [s]
-  std::string stop_reason;           ///< "duration", "at rest", "step limit"
+  std::string stop_reason;           ///< "duration", "at rest", "static", "step limit"
   double wall_s = 0.0;               ///< this process's wall time for the transect [s]
   double runout_wall_s = 0.0;        ///< of which the runout loop after the trigger [s]
   std::uint64_t fell_asleep = 0;     ///< disks put to sleep during the runout (run.sleep)

@@ -258,6 +258,7 @@ Run read_run(const SectionValues& sv) {
   Run r;
   r.duration_s = sv.number("duration_s");
   r.stop_ke_fraction = sv.number("stop_ke_fraction");
+  r.stop_static_s = sv.number("stop_static_s");
   r.dt_s = sv.number("dt_s");
   r.dt_safety = sv.number("dt_safety");
   r.threads = static_cast<int>(sv.integer("threads"));

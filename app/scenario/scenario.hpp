@@ -107,6 +107,7 @@ struct Trigger {
 struct Run {
   double duration_s = 0.0;
   double stop_ke_fraction = 0.0;  ///< 0 = run the full duration
+  double stop_static_s = 0.0;   ///< window of the "stands" stop [s]; 0 = never (run/static_watch.hpp)
   double dt_s = 0.0;              ///< 0 = auto
   double dt_safety = 0.0;
   int threads = 0;                ///< 0 = all cores

@@ -51,6 +51,14 @@ add_test(NAME cli.run_batch_with_a_failing_transect
                  ${CMAKE_CURRENT_BINARY_DIR}/run_batch)
 set_tests_properties(cli.run_batch_with_a_failing_transect PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "failure reported")
+# The static stop (run.stop_static_s): ends a run whose deposit has come to rest with the
+# full run's envelopes, and a resumed run stops at the same step (run_static.sh).
+add_test(NAME cli.run_static_stop_keeps_the_full_runs_envelopes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_static.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_static.toml ${CMAKE_CURRENT_BINARY_DIR}/run_static)
+set_tests_properties(cli.run_static_stop_keeps_the_full_runs_envelopes PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "same results"
+                     TIMEOUT 300)
 # `runout run` with two transects at once: the same results as one at a time; stop, resume
 # and reuse two at a time; failures beside a good transect reported (run_jobs.sh).
 add_test(NAME cli.run_with_two_transects_at_once_matches_one_at_a_time
