@@ -80,4 +80,32 @@ void phreatic_surface(const PoreWater& w, double x, double& y, double& tx, doubl
   ty = dy / len;
 }
 
+PhreaticTable::PhreaticTable(const PoreWater& w) : x_(w.surface_x_m), y_(w.surface_y_m) {
+  for (std::size_t k = 1; k < x_.size(); ++k) {
+    // The expressions of phreatic_surface(), so that at() gives its bits.
+    const double dx = x_[k] - x_[k - 1], dy = y_[k] - y_[k - 1];
+    const double len = std::hypot(dx, dy);
+    slope_.push_back(dy / dx);
+    tx_.push_back(dx / len);
+    ty_.push_back(dy / len);
+  }
+}
+
+void PhreaticTable::at(double x, double& y, double& tx, double& ty) const {
+  tx = 1.0;
+  ty = 0.0;
+  if (x <= x_.front()) {
+    y = y_.front();
+    return;
+  }
+  if (x >= x_.back()) {
+    y = y_.back();
+    return;
+  }
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
+  y = y_[k - 1] + (x - x_[k - 1]) * slope_[k - 1];
+  tx = tx_[k - 1];
+  ty = ty_[k - 1];
+}
+
 }  // namespace runout::core

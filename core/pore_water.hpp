@@ -75,4 +75,20 @@ void validate(const PoreWater& w);
 /// (pointing towards +x); flat (t = (1, 0)) beyond the ends. Needs >= 2 vertices.
 void phreatic_surface(const PoreWater& w, double x, double& y, double& tx, double& ty);
 
+/// The phreatic surface with each segment's slope and unit tangent worked out once:
+/// phreatic_surface() finds them at each call (a division and a hypot), and the kernel asks
+/// for every wet disk at every step. at() gives the same numbers, bit for bit.
+class PhreaticTable {
+ public:
+  PhreaticTable() = default;
+  explicit PhreaticTable(const PoreWater& w);
+  /// As phreatic_surface(w, x, y, tx, ty); needs >= 2 vertices.
+  void at(double x, double& y, double& tx, double& ty) const;
+
+ private:
+  std::vector<double> x_, y_;         ///< the vertices [m]
+  std::vector<double> slope_;         ///< per segment k-1..k: dy / dx [-]
+  std::vector<double> tx_, ty_;       ///< per segment: unit tangent towards +x [-]
+};
+
 }  // namespace runout::core

@@ -1351,14 +1351,14 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
   };
   // A contact moving to the adjacent feature of the same polyline (segment to
   // vertex to segment) keeps its history: no force jump when rolling over a kink.
+  // The contact tests and closest points are kept for the loop below (up to kMaxLocal).
   constexpr std::uint32_t kMaxLocal = 64;
   std::array<bool, kMaxLocal> now{};
+  std::array<double, kMaxLocal> now_x, now_y;
   const std::uint32_t nw = w1 - w0;
-  if (nw <= kMaxLocal) {
-    for (std::uint32_t a = 0; a < nw; ++a) {
-      double cx, cy;
-      now[a] = touches(w0 + a, cx, cy);
-    }
+  const bool kept = nw <= kMaxLocal;
+  if (kept) {
+    for (std::uint32_t a = 0; a < nw; ++a) now[a] = touches(w0 + a, now_x[a], now_y[a]);
     for (std::uint32_t a = 0; a < nw; ++a) {
       const std::uint32_t q = w0 + a;
       if (!now[a] || wc_.touching[q]) continue;
@@ -1376,8 +1376,15 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
   }
   for (std::uint32_t a = 0; a < nw; ++a) {
     const std::uint32_t q = w0 + a;
-    double cx, cy;
-    const bool in_touch = touches(q, cx, cy);
+    double cx = 0.0, cy = 0.0;
+    bool in_touch;
+    if (kept) {
+      in_touch = now[a];
+      cx = now_x[a];
+      cy = now_y[a];
+    } else {
+      in_touch = touches(q, cx, cy);
+    }
     wc_.touching[q] = in_touch;
     if (!in_touch) {
       wc_.hist_t[q] = 0.0;
@@ -1484,6 +1491,11 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
   const double* __restrict fxe = p_.fx_ext.data();
   const double* __restrict fye = p_.fy_ext.data();
   const std::uint32_t* __restrict wstart = wc_.start.data();
+  // A fixed disk (the rough base; one frozen where it left the domain) against walls that
+  // stand still: neither moves, so their contact could only put a constant load on the
+  // wall; it is not evaluated. Those contacts took most of the wall-contact time of a Malin
+  // run (docs/kernel.md, Walls). A moving wall still meets fixed disks.
+  const bool fixed_feel_walls = walls_move();
   const bool has_bonds = !bonds_.start.empty();
   // Sleeping: a quiet disk (asleep, with still partners only, see sleep_flags()) keeps its
   // force and moment, and its wall reaction is taken from the cache written when it was
@@ -1531,7 +1543,7 @@ void Simulation::particle_range(std::size_t i0, std::size_t i1, std::int64_t r) 
         }
       }
     // Walls.
-    if (wstart[i] != wstart[i + 1]) {
+    if (wstart[i] != wstart[i + 1] && (pim[i] > 0.0 || fixed_feel_walls)) {
       WallTally t{fx, fy, mz};
       wall_contacts<L, Rolling, E>(i, t, wfx, wfy);
       fx = t.fx;
@@ -1836,6 +1848,7 @@ void Simulation::set_pore_water(PoreWater w) {
     pw_dir_y_ = w.seepage_dir_y / len;
   }
   pw_ = std::move(w);
+  pw_table_ = pw_.surface_x_m.size() >= 2 ? PhreaticTable(pw_) : PhreaticTable{};
   pore_ = true;
   forces_ready_ = false;
   wake_all();
@@ -1843,6 +1856,7 @@ void Simulation::set_pore_water(PoreWater w) {
 
 void Simulation::clear_pore_water() {
   pw_ = PoreWater{};
+  pw_table_ = PhreaticTable{};
   pore_ = false;
   std::vector<double>().swap(pore_fx_);
   std::vector<double>().swap(pore_fy_);
@@ -1851,7 +1865,7 @@ void Simulation::clear_pore_water() {
 }
 
 void Simulation::pore_pass() {
-  // Per particle: a binary search of the phreatic polyline, then buoyancy, seepage and
+  // Per mobile particle: a binary search of the phreatic polyline, then buoyancy, seepage and
   // drag. Forces go to pore_fx_/pore_fy_ (particle_pass adds them); their work at the
   // half-step velocity, as for external forces, is summed per block in a fixed order.
   const std::size_t n = p_.size();
@@ -1875,8 +1889,9 @@ void Simulation::pore_pass() {
       if (still != nullptr && still[i] == 2) continue;  // at rest in place: the same forces, no work
       double fx = 0.0, fy = 0.0;
       double ys = 0.0, tx = 1.0, ty = 0.0;
-      if (has_surface) phreatic_surface(pw_, p_.x[i], ys, tx, ty);
-      const bool wet = p_.inv_mass[i] > 0.0 && (pw_.saturated_all || p_.y[i] < ys);
+      const bool mobile = p_.inv_mass[i] > 0.0;  // a fixed disk feels no water
+      if (mobile && has_surface) pw_table_.at(p_.x[i], ys, tx, ty);
+      const bool wet = mobile && (pw_.saturated_all || p_.y[i] < ys);
       if (wet) {
         const double r = p_.radius[i];
         const double v = std::numbers::pi * r * r;  // solid volume per metre [m^2]
@@ -1991,7 +2006,12 @@ std::size_t Simulation::contact_count() const {
       const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
       if (dx * dx + dy * dy < rsum * rsum) ++c;
     }
-  for (auto t : wc_.touching) c += t;
+  // Wall contacts; a fixed disk's only while walls move (particle_range() does not evaluate
+  // them otherwise, and its flags are stale).
+  const bool fixed_feel_walls = walls_move();
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.inv_mass[i] > 0.0 || fixed_feel_walls)
+      for (std::uint32_t q = wc_.start[i]; q < wc_.start[i + 1]; ++q) c += wc_.touching[q];
   return c;
 }
 

@@ -301,6 +301,7 @@ class Simulation {
   double range_ = 0.0;     ///< largest attraction range [m]; extends the list cut-off
   bool pore_ = false;      ///< pore water is set
   PoreWater pw_;
+  PhreaticTable pw_table_;  ///< pw_'s surface, its segments worked out (when it has >= 2 vertices)
   double pw_dir_x_ = 0.0, pw_dir_y_ = 0.0;  ///< Fixed seepage: unit direction
   std::vector<double> pore_fx_, pore_fy_;    ///< pore-water force per particle [N]
   std::vector<double> blk_pore_work_, blk_pore_drag_;

@@ -153,6 +153,7 @@ void Simulation::visit_state(StateVisitor& v) {
   v.scalar("pore.drag", pw_.drag_kg_m3_s);
   v.scalar("pore.unit_dir_x", pw_dir_x_);
   v.scalar("pore.unit_dir_y", pw_dir_y_);
+  if (v.loading()) pw_table_ = pw_.surface_x_m.size() >= 2 ? PhreaticTable(pw_) : PhreaticTable{};
   v.item("pore.fx", pore_fx_);
   v.item("pore.fy", pore_fy_);
   visit_energy(v, "dissipated", dissipated_);

@@ -467,3 +467,29 @@ TEST(PoreWater, ScaledBondStrengthBreaksAStressedBond) {
   ASSERT_EQ(sim.bond_breaks().size(), 1u);
   EXPECT_EQ(sim.bond_breaks()[0].mode, 1) << "tension";
 }
+
+// The kernel's table of the phreatic surface (PhreaticTable) gives phreatic_surface()'s
+// numbers bit for bit, on a polyline of uneven segments: before the first vertex, on every
+// vertex, inside every segment and beyond the last. A difference would be a change of the
+// physics, not round-off, so the comparison is exact.
+TEST(PoreWater, PhreaticTableMatchesTheSurfaceBitForBit) {
+  PoreWater w;
+  w.surface_x_m = {-3.0, 0.0, 0.7, 4.1, 4.15, 12.0};
+  w.surface_y_m = {5.0, 4.2, 4.9, 1.3, 1.31, -2.0};
+  const PhreaticTable t(w);
+  std::vector<double> xs{-10.0, 20.0};
+  for (std::size_t k = 0; k < w.surface_x_m.size(); ++k) {
+    xs.push_back(w.surface_x_m[k]);
+    if (k + 1 < w.surface_x_m.size())
+      for (double f : {1e-9, 0.25, 0.5, 0.999})
+        xs.push_back(w.surface_x_m[k] + f * (w.surface_x_m[k + 1] - w.surface_x_m[k]));
+  }
+  for (const double x : xs) {
+    double y0 = 0, tx0 = 0, ty0 = 0, y1 = 0, tx1 = 0, ty1 = 0;
+    phreatic_surface(w, x, y0, tx0, ty0);
+    t.at(x, y1, tx1, ty1);
+    EXPECT_EQ(y0, y1) << "x = " << x;
+    EXPECT_EQ(tx0, tx1) << "x = " << x;
+    EXPECT_EQ(ty0, ty1) << "x = " << x;
+  }
+}
