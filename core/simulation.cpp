@@ -1349,9 +1349,10 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
     return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
            (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
   };
-  // A contact moving to the adjacent feature of the same polyline (segment to
-  // vertex to segment) keeps its history: no force jump when rolling over a kink.
-  // The contact tests and closest points are kept for the loop below (up to kMaxLocal).
+  // Each candidate's contact test and closest point, found once and kept for the force loop
+  // below (up to kMaxLocal candidates). A contact moving to the adjacent feature of the same
+  // polyline (segment to vertex to segment) keeps its history: no force jump when rolling
+  // over a kink.
   constexpr std::uint32_t kMaxLocal = 64;
   std::array<bool, kMaxLocal> now{};
   std::array<double, kMaxLocal> now_x, now_y;
