@@ -192,9 +192,9 @@ std::vector<SectionSpec> build() {
                     "0 = run the full duration"},
     {.key = "run.stop_static_s", .unit = "s", .kind = K::Number, .default_value = 0.0,
      .min = ge(0),
-     .description = "stop early once the slope has stood this long after the trigger: no "
-                    "bond broken, no disk flowing, none moved more than its radius "
-                    "(app/run/static_watch.hpp); 0 = never"},
+     .description = "stop early once the packing has been static this long after the "
+                    "trigger (a slope that stands, a deposit at rest): no bond broken, no disk "
+                    "flowing, none moved its radius (app/run/static_watch.hpp); 0 = never"},
     {.key = "run.dt_s", .unit = "s", .kind = K::Number, .default_value = ks.dt, .min = ge(0),
      .description = "time step; 0 = dt_safety x the stable limit"},
     {.key = "run.dt_safety", .kind = K::Number, .default_value = ks.dt_safety, .min = gt(0),
