@@ -29,10 +29,21 @@ namespace {
 
 // Each message is one line in one write (fmt::print), not several: the ranks of an MPI job
 // share stderr, and with one write per piece their lines were interleaved mid-line.
-// Whether the job's folder holds a finished result with the same inputs (run::finished_with).
-bool finished(const TransectJob& job) {
+// What a job's folder holds from before: looked at or not (the look threw: run_one looks
+// again, where an exception fails this job alone), and a finished result with the same
+// inputs (run::finished_with), its transect.json.
+struct Earlier {
+  bool looked = false;
+  std::optional<nlohmann::json> result;
+};
+
+Earlier look_in_folder(const TransectJob& job) {
+  Earlier e;
   nlohmann::json done;
-  return run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done);
+  if (run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done))
+    e.result = std::move(done);
+  e.looked = true;
+  return e;
 }
 
 std::string clock_text(double s) {
@@ -82,24 +93,21 @@ class ProgressPrinter {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-// `known_finished`: finished(job), when the caller has it (else it is found here, where an
-// exception fails this job alone). `bar`: the progress as a bar (ProgressPrinter).
+// `earlier`: what the caller found in the job's folder (looked at here if it could not).
+// `bar`: the progress as a bar (ProgressPrinter).
 JobOutcome run_one(const TransectJob& job, const std::string& prefix, bool quiet,
-                   std::optional<bool> known_finished, const JobControl& control, bool bar) {
+                   Earlier earlier, const JobControl& control, bool bar) {
   JobOutcome out;
   out.ran_here = true;
   const std::string head = prefix + job.label;
   ProgressPrinter progress(head, quiet, bar);
   try {
     if (control.reuse) {
-      nlohmann::json done;
-      const bool reuse = known_finished && !*known_finished
-                             ? false
-                             : run::finished_with(job.dir, run::run_digest(*job.scenario, job.input.id), done);
-      if (reuse) {
+      if (!earlier.looked) earlier = look_in_folder(job);
+      if (earlier.result) {
         if (!quiet) fmt::print(stderr, "{}: finished earlier with the same inputs, reused\n", head);
         out.ok = out.reused = true;
-        out.result = std::move(done);
+        out.result = std::move(*earlier.result);
         return out;
       }
       if (!quiet) fmt::print(stderr, "{}: not simulated yet (or with other inputs): running it\n", head);
@@ -185,22 +193,22 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   // This rank's jobs, in job order, and how many of them go at once: those still to run
   // (not finished with the same inputs) decide, with the largest one's memory.
   std::vector<std::size_t> own;
-  std::vector<std::optional<bool>> done(jobs.size());  // finished(); unknown if that threw
+  std::vector<Earlier> earlier(jobs.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!r.owns(i)) continue;
     own.push_back(i);
     if (!control.reuse) {
-      done[i] = false;
+      earlier[i].looked = true;  // nothing to reuse
       continue;
     }
     try {
-      done[i] = finished(jobs[i]);
-    } catch (const std::exception&) {  // run_one finds it again and reports it as this job's
+      earlier[i] = look_in_folder(jobs[i]);
+    } catch (const std::exception&) {  // run_one looks again and reports it as this job's
     }
   }
   std::vector<std::size_t> pending_jobs;
   for (const std::size_t i : own)
-    if (!done[i].value_or(false)) pending_jobs.push_back(i);
+    if (!earlier[i].result) pending_jobs.push_back(i);
   const std::size_t pending = pending_jobs.size();
   const int threads = omp_get_max_threads();
   // The memory estimate matters only to the automatic count, and only if it could be > 1.
@@ -219,7 +227,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
   const bool bar = c.jobs == 1 && r.size == 1 && isatty(fileno(stderr)) != 0;
   if (c.jobs == 1) {
     for (const std::size_t i : own) {
-      out[i] = run_one(jobs[i], prefix, quiet, done[i], control, bar);
+      out[i] = run_one(jobs[i], prefix, quiet, std::move(earlier[i]), control, bar);
       out[i].rank = r.rank;
     }
   } else {
@@ -238,7 +246,7 @@ std::vector<JobOutcome> run_transect_jobs(const std::vector<TransectJob>& jobs, 
       for (std::size_t k = next++; k < own.size(); k = next++) {
         const std::size_t i = own[k];
         try {
-          out[i] = run_one(jobs[i], prefix, quiet, done[i], control, false);
+          out[i] = run_one(jobs[i], prefix, quiet, std::move(earlier[i]), control, false);
         } catch (...) {  // run_one reports std::exception itself; anything else ends here
           out[i] = JobOutcome{};
           out[i].ran_here = true;
