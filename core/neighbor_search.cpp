@@ -285,6 +285,10 @@ void Simulation::rebuild() {
     build_bond_index();
   }
 
+  // Anchored disks follow it too, and are checked to be still fixed and at rest.
+  if (!anchored_id_.empty()) map_anchored();
+  const std::uint8_t* __restrict anc = anchored_.empty() ? nullptr : anchored_.data();
+
   // 3. The previous list (pairs_) carries the history over. The old and the new list
   //    coexist during a build, which sets the kernel's peak memory: so the new list's
   //    per-pair arrays are made one at a time, each from the spare 8-byte array of the
@@ -361,6 +365,19 @@ void Simulation::rebuild() {
         b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
       }
       std::uint32_t* __restrict o = out.room(k + (a1 - a0) + (b1 - b0), k);
+      if (anc != nullptr && anc[i]) {  // an anchored disk lists no anchored partner (anchor())
+        for (std::uint32_t j = a0; j < a1; ++j) {
+          const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
+          o[k] = j;
+          k += dx * dx + dy * dy < cut * cut && !anc[j] ? 1 : 0;
+        }
+        for (std::uint32_t j = b0; j < b1; ++j) {
+          const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
+          o[k] = j;
+          k += dx * dx + dy * dy < cut * cut && !anc[j] ? 1 : 0;
+        }
+        return k;
+      }
       for (std::uint32_t j = a0; j < a1; ++j) {
         const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
         o[k] = j;
@@ -379,6 +396,7 @@ void Simulation::rebuild() {
     const std::int64_t cx0 = std::max<std::int64_t>(cxi - 1, 0), cx1 = std::min(cxi + 1, g.nx - 1);
     const std::int64_t cy0 = std::max<std::int64_t>(cyi - 1, 0), cy1 = std::min(cyi + 1, g.ny - 1);
     const std::uint32_t* __restrict idx = sorted.data();
+    const bool ai = anc != nullptr && anc[i];
     std::uint32_t* row = out.room(k, k);
     for (std::int64_t cy = cy0; cy <= cy1; ++cy)
       for (std::int64_t cx = cx0; cx <= cx1; ++cx) {
@@ -389,7 +407,7 @@ void Simulation::rebuild() {
           const std::uint32_t j = idx[s];
           const double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin + range;
           o[k] = j;
-          k += j > i && dx * dx + dy * dy < cut * cut ? 1 : 0;
+          k += j > i && dx * dx + dy * dy < cut * cut && !(ai && anc[j]) ? 1 : 0;
         }
       }
     std::sort(row + first, row + k);

@@ -1782,25 +1782,33 @@ void Simulation::scale_bond_strength(double factor) {
 }
 
 void Simulation::remove_failed_bonds() {
+  const std::size_t nb = bonds_.size();
+  bool any = false;
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (!bonds_.failed[k]) continue;
+    any = true;
+    const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
+    dissipated_.released_bond_breakage += bond::strain_energy(
+        bond_params(i, j), bond::geometry(p_.radius[i], p_.radius[j]), {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
+    BondBreak b;
+    b.time_s = time_;
+    b.x = 0.5 * (p_.x[i] + p_.x[j]);
+    b.y = 0.5 * (p_.y[i] + p_.y[j]);
+    b.id_i = p_.id[i];
+    b.id_j = p_.id[j];
+    b.mode = bonds_.failed[k];
+    breaks_.push_back(b);
+    wake(i);
+    wake(j);
+  }
+  if (any) drop_bonds(bonds_.failed);
+}
+
+void Simulation::drop_bonds(const std::vector<std::uint8_t>& drop) {
   std::size_t kept = 0;
   const std::size_t nb = bonds_.size();
   for (std::size_t k = 0; k < nb; ++k) {
-    if (bonds_.failed[k]) {
-      const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
-      dissipated_.released_bond_breakage += bond::strain_energy(
-          bond_params(i, j), bond::geometry(p_.radius[i], p_.radius[j]), {bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]});
-      BondBreak b;
-      b.time_s = time_;
-      b.x = 0.5 * (p_.x[i] + p_.x[j]);
-      b.y = 0.5 * (p_.y[i] + p_.y[j]);
-      b.id_i = p_.id[i];
-      b.id_j = p_.id[j];
-      b.mode = bonds_.failed[k];
-      breaks_.push_back(b);
-      wake(i);
-      wake(j);
-      continue;
-    }
+    if (drop[k]) continue;
     if (kept != k) {
       bonds_.i[kept] = bonds_.i[k];
       bonds_.j[kept] = bonds_.j[k];
@@ -1825,6 +1833,108 @@ void Simulation::remove_failed_bonds() {
   bonds_.strength.resize(kept);
   bonds_.failed.assign(kept, 0);
   build_bond_index();
+}
+
+// ---------------------------------------------------------------------------------------
+// Anchored disks (anchor())
+
+void Simulation::anchor(const std::vector<std::uint32_t>& ids) {
+  const std::size_t n = p_.size();
+  std::uint32_t id_max = 0;
+  for (std::size_t i = 0; i < n; ++i) id_max = std::max(id_max, p_.id[i]);
+  std::vector<std::uint8_t> by_id = anchored_id_;
+  by_id.resize(n == 0 ? 0 : static_cast<std::size_t>(id_max) + 1, 0);
+  std::vector<std::uint8_t> present(by_id.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) present[p_.id[i]] = 1;
+  for (const std::uint32_t id : ids) {
+    if (id >= present.size() || !present[id])
+      throw InputError("anchor: no disk has id " + std::to_string(id));
+    by_id[id] = 1;
+  }
+  if (ids.empty() && anchored_id_.empty()) return;
+  std::vector<std::uint8_t> previous;
+  previous.swap(anchored_id_);
+  anchored_id_.swap(by_id);
+  try {
+    map_anchored();  // checks that each is fixed and at rest
+  } catch (...) {
+    anchored_id_.swap(previous);
+    map_anchored();
+    throw;
+  }
+  // Bonds between two anchored disks go; pairs of two leave the list (its other pairs keep
+  // their order, so the forces on every other disk are summed as before).
+  std::vector<std::uint8_t> drop(bonds_.size(), 0);
+  bool any = false;
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    drop[k] = anchored_[bonds_.i[k]] && anchored_[bonds_.j[k]];
+    any = any || drop[k];
+  }
+  if (any) drop_bonds(drop);
+  drop_anchored_pairs();
+}
+
+std::size_t Simulation::anchored_count() const {
+  return static_cast<std::size_t>(std::count(anchored_id_.begin(), anchored_id_.end(), std::uint8_t{1}));
+}
+
+void Simulation::map_anchored() {
+  const std::size_t n = p_.size();
+  if (anchored_id_.empty()) {
+    anchored_.clear();
+    return;
+  }
+  anchored_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t id = p_.id[i];
+    if (id >= anchored_id_.size() || !anchored_id_[id]) continue;
+    if (p_.inv_mass[i] != 0.0 || p_.inv_inertia[i] != 0.0 || p_.vx[i] != 0.0 || p_.vy[i] != 0.0 ||
+        p_.omega[i] != 0.0)
+      throw InputError("disk id " + std::to_string(id) + " is anchored but not fixed and at rest (1/m = " +
+                       num(p_.inv_mass[i]) + " 1/kg, 1/I = " + num(p_.inv_inertia[i]) + ", v = (" +
+                       num(p_.vx[i]) + ", " + num(p_.vy[i]) + ") m/s, omega = " + num(p_.omega[i]) +
+                       " rad/s); an anchored disk must keep 1/m = 1/I = 0 and zero velocity");
+    anchored_[i] = 1;
+  }
+}
+
+void Simulation::drop_anchored_pairs() {
+  const std::size_t n = p_.size();
+  PairList& l = pairs_;
+  if (anchored_.size() != n || l.row_start.size() != n + 1) return;
+  const std::size_t np = l.size();
+  const bool roll = l.hist_r.size() == np;
+  const bool outs = l.out_fx.size() == np;
+  std::uint32_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t q0 = l.row_start[i], q1 = l.row_start[i + 1];
+    l.row_start[i] = kept;
+    for (std::uint32_t q = q0; q < q1; ++q) {
+      if (anchored_[i] && anchored_[l.j[q]]) continue;
+      if (kept != q) {
+        l.i[kept] = l.i[q];
+        l.j[kept] = l.j[q];
+        l.hist_t[kept] = l.hist_t[q];
+        if (roll) l.hist_r[kept] = l.hist_r[q];
+        if (outs) {
+          l.out_fx[kept] = l.out_fx[q];
+          l.out_fy[kept] = l.out_fy[q];
+          l.out_mi[kept] = l.out_mi[q];
+          l.out_mj[kept] = l.out_mj[q];
+        }
+      }
+      ++kept;
+    }
+  }
+  l.row_start[n] = kept;
+  if (kept == np) return;
+  for (auto* v : {&l.i, &l.j}) v->resize(kept);
+  l.hist_t.resize(kept);
+  if (roll) l.hist_r.resize(kept);
+  if (outs)
+    for (auto* v : {&l.out_fx, &l.out_fy, &l.out_mi, &l.out_mj}) v->resize(kept);
+  choose_pair_chunks();
+  skip_valid_ = false;  // other pair blocks
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1960,7 +2070,8 @@ Energy Simulation::energy() const {
       const PairParams& pp = mat_.pairs()[p_.material[i] * nm + p_.material[j]];
       if (attract_ && p_.inv_mass[i] + p_.inv_mass[j] > 0.0)
         e.potential_attraction += attraction::potential(pp.arr_f0, pp.arr_d0, d - rsum);
-      if (d >= rsum) continue;
+      // Two fixed disks: no force (pair_pass()), so nothing stored.
+      if (d >= rsum || p_.inv_mass[i] + p_.inv_mass[j] == 0.0) continue;
       ContactKinematics k{};
       k.overlap = rsum - d;
       k.r_min = std::min(p_.radius[i], p_.radius[j]);
@@ -2005,7 +2116,7 @@ std::size_t Simulation::contact_count() const {
       const std::uint32_t j = pairs_.j[q];
       const double rsum = p_.radius[i] + p_.radius[j];
       const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-      if (dx * dx + dy * dy < rsum * rsum) ++c;
+      if (dx * dx + dy * dy < rsum * rsum && p_.inv_mass[i] + p_.inv_mass[j] > 0.0) ++c;  // two fixed: no force
     }
   // Wall contacts; a fixed disk's only while walls move (particle_range() does not evaluate
   // them otherwise, and its flags are stale).

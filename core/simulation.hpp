@@ -142,7 +142,8 @@ class Simulation {
   /// Current energy: kinetic, potential and strain from the state, dissipation as
   /// accumulated since the start (when settings.track_energy).
   [[nodiscard]] Energy energy() const;
-  /// Number of particle-particle and particle-wall contacts in touch.
+  /// Number of particle-particle and particle-wall contacts in touch that carry force: not
+  /// those of two fixed disks, nor (while the walls stand still) of a fixed disk with a wall.
   [[nodiscard]] std::size_t contact_count() const;
 
   /// Sleeping (SleepOptions): changes the options and wakes every disk. Throws InputError.
@@ -200,6 +201,19 @@ class Simulation {
   /// restored run continues bit-identically. The scene passed to the constructor (materials,
   /// settings, wall topology) must be the same.
   void visit_state(StateVisitor& v);
+
+  /// Anchors the fixed disks with these ids: bedrock that never moves, such as a slope's
+  /// rough base. Each must be fixed (Particles::fix) and at rest, and must stay so (checked
+  /// at every list build; InputError). Two anchored disks are never listed as a pair, and
+  /// no bond joins them (bonds already installed between two are removed): neither disk
+  /// can move, so the forces between them change nothing that moves. Such pairs therefore
+  /// enter neither contact_count() nor the strain energy. Contacts and bonds of an anchored
+  /// disk with any other disk are as before; the list is filtered in place, so the other
+  /// pairs keep their order and history. Throws InputError (unknown id, a disk not fixed or
+  /// moving).
+  void anchor(const std::vector<std::uint32_t>& ids);
+  /// Number of anchored disks (anchor()).
+  [[nodiscard]] std::size_t anchored_count() const;
 
   /// Marks the contact store stale (call after moving particles or changing radii by hand).
   void invalidate() { needs_rebuild_ = true; wg_current_ = false; forces_ready_ = false; wake_all(); }
@@ -284,6 +298,13 @@ class Simulation {
   void pore_pass();
   [[nodiscard]] bond::Params bond_params(std::uint32_t i, std::uint32_t j) const;
   void remove_failed_bonds();
+  /// Removes the bonds k with drop[k] != 0 (no break logged) and clears bonds_.failed.
+  void drop_bonds(const std::vector<std::uint8_t>& drop);
+  /// anchored_ from anchored_id_ for the current order; throws InputError if an anchored
+  /// disk is no longer fixed and at rest.
+  void map_anchored();
+  /// Removes the pairs of two anchored disks from the current list, in place.
+  void drop_anchored_pairs();
   void build_bond_index();
   void rebuild();
   /// The wall grid for particle centres in [pxmin, pxmax] x [pymin, pymax] [m].
@@ -330,6 +351,10 @@ class Simulation {
   std::vector<WallList> wall_parts_;
   BondList bonds_;
   std::vector<BondBreak> breaks_;
+  /// Anchored disks (anchor()): by id (empty when none), and by current index (N; the
+  /// list build maps it after re-ordering).
+  std::vector<std::uint8_t> anchored_id_;
+  std::vector<std::uint8_t> anchored_;
   double wall_shift_ = 0.0;         ///< largest wall displacement since the last build [m]
   /// Bound on the largest particle displacement since the last build: the sum over steps
   /// of (largest speed x dt) [m]. Conservative, and needs no stored start positions.

@@ -93,6 +93,9 @@ void Simulation::visit_state(StateVisitor& v) {
   v.item("bonds.strength", bonds_.strength);
   v.item("bonds.start", bonds_.start);
   v.item("bonds.index", bonds_.index);
+  // Anchored disks, by id (anchor()); mapped to the restored order.
+  v.item("anchored_by_id", anchored_id_);
+  if (v.loading()) map_anchored();
   // Break log, as columns.
   {
     std::vector<double> t, x, y;

@@ -158,6 +158,14 @@ SettledSlope settle(PackedSlope& slope, const core::MaterialTable& materials,
   positions_by_id(slope.particles, x0, y0);
   SettledSlope out{core::Simulation(slope.particles, slope.walls, holding, st), {}};
   core::Simulation& sim = out.sim;
+  // The rough base is bedrock: anchored, so that the kernel neither lists its disks' contacts
+  // with each other nor bonds them (about half of the pairs and bonds of a Malin section).
+  {
+    std::vector<std::uint32_t> base;
+    for (std::size_t k = 0; k < slope.layer.size(); ++k)
+      if (slope.layer[k] == 2) base.push_back(static_cast<std::uint32_t>(k));
+    sim.anchor(base);
+  }
 
   // 1. Settle as the holding material, with local damping; 2. again as the true material.
   double mass = 0.0;

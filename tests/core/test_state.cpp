@@ -45,7 +45,8 @@ class MemoryState final : public StateVisitor {
 // A bonded, rolling-resistant pile collapsing down a slope with a moving wall: every part
 // of the state (pair and wall history, bonds and breaks, moving walls, pore water,
 // re-ordering) is live.
-Simulation collapse_scene() {
+// With anchored_row, the bottom row is fixed and anchored (Simulation::anchor()).
+Simulation collapse_scene(bool anchored_row = false) {
   Material mat = linear_material(1e7, 0.4, 0.2, 1570.0);
   mat.rr_fric = 0.05;
   mat.pb_emod = 1e7;
@@ -56,6 +57,12 @@ Simulation collapse_scene() {
   for (int j = 0; j < 12; ++j)
     for (int i = 0; i < 20; ++i)
       p.add(0.5 + i + 0.1 * (j % 2), 0.5 + j, 0.4 + 0.1 * ((i * 7 + j * 3) % 5) / 4.0, 1570.0);
+  std::vector<std::uint32_t> row;
+  if (anchored_row)
+    for (int i = 0; i < 20; ++i) {
+      p.fix(static_cast<std::size_t>(i));
+      row.push_back(static_cast<std::uint32_t>(i));
+    }
   Walls w;
   w.add_polyline({0.0, 0.0, 100.0}, {30.0, 0.0, 0.0});
   w.add_segment(21.0, 0.0, 21.0, 3.0);  // a gate that is pulled away
@@ -63,6 +70,7 @@ Simulation collapse_scene() {
   s.dt = 2e-4;
   s.skin = 0.2;
   Simulation sim(p, w, table_of(mat), s);
+  sim.anchor(row);
   sim.install_bonds(0.15);
   sim.set_gravity(9.81 * 0.5, -9.81 * std::sqrt(0.75));
   sim.set_wall_velocity(1, 0.0, 2.0);
@@ -101,6 +109,29 @@ TEST(State, RestoredSimulationContinuesBitForBit) {
   const Energy ea = a.energy(), eb = b.energy();
   EXPECT_EQ(ea.balance(), eb.balance());
   EXPECT_EQ(ea.dissipated(), eb.dissipated());
+}
+
+// The anchored set is part of the state: restored into a scene built without it, the run
+// continues bit for bit, and the list builds keep leaving the anchored pairs out.
+TEST(State, RestoredAnchoredSimulationContinuesBitForBit) {
+  Simulation a = collapse_scene(true);
+  ASSERT_EQ(a.anchored_count(), 20u);
+  a.run(1200);
+  MemoryState saved;
+  a.visit_state(saved);
+  a.run(800);
+
+  Simulation b = collapse_scene(false);
+  saved.load = true;
+  b.visit_state(saved);
+  EXPECT_EQ(b.anchored_count(), 20u);
+  b.run(800);
+  EXPECT_GT(a.stats().rebuilds, 1u);
+  EXPECT_EQ(a.stats().rebuilds, b.stats().rebuilds);
+  EXPECT_EQ(a.particles().x, b.particles().x);
+  EXPECT_EQ(a.particles().y, b.particles().y);
+  EXPECT_EQ(a.pairs().size(), b.pairs().size());
+  EXPECT_EQ(a.bonds().size(), b.bonds().size());
 }
 
 // Sleeping (core/sleep.cpp): a pile that settles and partly sleeps, saved while disks sleep,
