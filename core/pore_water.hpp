@@ -83,7 +83,14 @@ class PhreaticTable {
   PhreaticTable() = default;
   explicit PhreaticTable(const PoreWater& w);
   /// As phreatic_surface(w, x, y, tx, ty); needs >= 2 vertices.
-  void at(double x, double& y, double& tx, double& ty) const;
+  void at(double x, double& y, double& tx, double& ty) const {
+    std::size_t hint = 0;
+    at(x, y, tx, ty, hint);
+  }
+  /// The same, trying the segment of the last call first: hint is the index it found
+  /// (0 before the first call; the caller keeps it). The same segment as a search, so the
+  /// same bits; disks in cell order mostly share or neighbour their segment.
+  void at(double x, double& y, double& tx, double& ty, std::size_t& hint) const;
 
  private:
   std::vector<double> x_, y_;         ///< the vertices [m]

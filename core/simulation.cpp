@@ -1345,8 +1345,9 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
   const double dt = dt_;
   const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
   // Contact test of candidate q; also gives the closest point.
+  PointProbe probe(w_, xi, yi);
   auto touches = [&](std::uint32_t q, double& cx, double& cy) {
-    return closest_point(w_, wc_.feature[q], xi, yi, cx, cy) &&
+    return probe.closest_point(wc_.feature[q], cx, cy) &&
            (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
   };
   // Each candidate's contact test and closest point, found once and kept for the force loop
@@ -1839,18 +1840,21 @@ void Simulation::drop_bonds(const std::vector<std::uint8_t>& drop) {
 // Anchored disks (anchor())
 
 void Simulation::anchor(const std::vector<std::uint32_t>& ids) {
-  const std::size_t n = p_.size();
-  std::uint32_t id_max = 0;
-  for (std::size_t i = 0; i < n; ++i) id_max = std::max(id_max, p_.id[i]);
-  std::vector<std::uint8_t> by_id = anchored_id_;
-  by_id.resize(n == 0 ? 0 : static_cast<std::size_t>(id_max) + 1, 0);
-  std::vector<std::uint8_t> present(by_id.size(), 0);
-  for (std::size_t i = 0; i < n; ++i) present[p_.id[i]] = 1;
-  for (const std::uint32_t id : ids) {
-    if (id >= present.size() || !present[id])
-      throw InputError("anchor: no disk has id " + std::to_string(id));
-    by_id[id] = 1;
+  // Every id must be a disk's: the ids asked for, sorted, each found by a search per disk.
+  std::vector<std::uint32_t> wanted = ids;
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  std::vector<std::uint8_t> found(wanted.size(), 0);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const auto it = std::lower_bound(wanted.begin(), wanted.end(), p_.id[i]);
+    if (it != wanted.end() && *it == p_.id[i]) found[static_cast<std::size_t>(it - wanted.begin())] = 1;
   }
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    if (!found[k]) throw InputError("anchor: no disk has id " + std::to_string(wanted[k]));
+  // By id, as large as the largest anchored id needs.
+  std::vector<std::uint8_t> by_id = anchored_id_;
+  if (!wanted.empty() && by_id.size() <= wanted.back()) by_id.resize(static_cast<std::size_t>(wanted.back()) + 1, 0);
+  for (const std::uint32_t id : wanted) by_id[id] = 1;
   if (ids.empty() && anchored_id_.empty()) return;
   std::vector<std::uint8_t> previous;
   previous.swap(anchored_id_);
@@ -1976,7 +1980,7 @@ void Simulation::clear_pore_water() {
 }
 
 void Simulation::pore_pass() {
-  // Per mobile particle: a binary search of the phreatic polyline, then buoyancy, seepage and
+  // Per mobile particle: its segment of the phreatic polyline, then buoyancy, seepage and
   // drag. Forces go to pore_fx_/pore_fy_ (particle_pass adds them); their work at the
   // half-step velocity, as for external forces, is summed per block in a fixed order.
   const std::size_t n = p_.size();
@@ -1995,13 +1999,14 @@ void Simulation::pore_pass() {
   const std::uint8_t* still = skip_valid_ && sleeping_ > 0 ? asleep_.data() : nullptr;
   for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     double work = 0.0, dissipated = 0.0;
+    std::size_t segment = 0;  // the phreatic segment of the last disk (PhreaticTable::at())
     const std::size_t i_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < i_end; ++i) {
       if (still != nullptr && still[i] == 2) continue;  // at rest in place: the same forces, no work
       double fx = 0.0, fy = 0.0;
       double ys = 0.0, tx = 1.0, ty = 0.0;
       const bool mobile = p_.inv_mass[i] > 0.0;  // a fixed disk feels no water
-      if (mobile && has_surface) pw_table_.at(p_.x[i], ys, tx, ty);
+      if (mobile && has_surface) pw_table_.at(p_.x[i], ys, tx, ty, segment);
       const bool wet = mobile && (pw_.saturated_all || p_.y[i] < ys);
       if (wet) {
         const double r = p_.radius[i];

@@ -42,29 +42,9 @@ void Walls::translate(int p, double dx, double dy) {
   }
 }
 
-namespace {
-// Projection parameter of (px, py) on the segment from vertex a to vertex a+1.
-double project(const Walls& w, std::int32_t a, double px, double py) {
-  const double ex = w.vx[a + 1] - w.vx[a], ey = w.vy[a + 1] - w.vy[a];
-  return ((px - w.vx[a]) * ex + (py - w.vy[a]) * ey) / (ex * ex + ey * ey);
-}
-}  // namespace
-
 bool closest_point(const Walls& w, std::int32_t feature, double px, double py, double& cx,
                    double& cy) {
-  const std::int32_t k = feature >> 1;
-  if (feature & 1) {
-    const double t = project(w, k, px, py);
-    if (!(t > 0.0 && t < 1.0)) return false;
-    cx = w.vx[k] + t * (w.vx[k + 1] - w.vx[k]);
-    cy = w.vy[k] + t * (w.vy[k + 1] - w.vy[k]);
-    return true;
-  }
-  if (w.has_incoming(k) && project(w, k - 1, px, py) < 1.0) return false;
-  if (w.has_segment(k) && project(w, k, px, py) > 0.0) return false;
-  cx = w.vx[k];
-  cy = w.vy[k];
-  return true;
+  return PointProbe(w, px, py).closest_point(feature, cx, cy);
 }
 
 }  // namespace runout::core

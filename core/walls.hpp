@@ -50,4 +50,47 @@ inline std::int32_t segment_feature(std::int32_t k) { return 2 * k + 1; }
 bool closest_point(const Walls& w, std::int32_t feature, double px, double py, double& cx,
                    double& cy);
 
+/// closest_point() for one point and several features: each segment's projection parameter
+/// is worked out once and kept for the next features (a vertex needs those of its two
+/// segments, which their interiors need too; a disk's candidates are sorted by feature, so
+/// neighbours follow each other). The same arithmetic, so the same bits.
+class PointProbe {
+ public:
+  PointProbe(const Walls& w, double px, double py) : w_(w), px_(px), py_(py) {}
+  [[gnu::always_inline]] bool closest_point(std::int32_t feature, double& cx, double& cy) {
+    const std::int32_t k = feature >> 1;
+    if (feature & 1) {
+      const double t = project(k);
+      if (!(t > 0.0 && t < 1.0)) return false;
+      cx = w_.vx[k] + t * (w_.vx[k + 1] - w_.vx[k]);
+      cy = w_.vy[k] + t * (w_.vy[k + 1] - w_.vy[k]);
+      return true;
+    }
+    if (w_.has_incoming(k) && project(k - 1) < 1.0) return false;
+    if (w_.has_segment(k) && project(k) > 0.0) return false;
+    cx = w_.vx[k];
+    cy = w_.vy[k];
+    return true;
+  }
+
+ private:
+  // Projection parameter of the point on the segment from vertex a to vertex a+1.
+  [[gnu::always_inline]] double project(std::int32_t a) {
+    for (int m = 0; m < kKept; ++m)
+      if (seg_[m] == a) return t_[m];
+    const double ex = w_.vx[a + 1] - w_.vx[a], ey = w_.vy[a + 1] - w_.vy[a];
+    const double t = ((px_ - w_.vx[a]) * ex + (py_ - w_.vy[a]) * ey) / (ex * ex + ey * ey);
+    seg_[next_] = a;
+    t_[next_] = t;
+    next_ = (next_ + 1) % kKept;
+    return t;
+  }
+  static constexpr int kKept = 2;
+  const Walls& w_;
+  double px_, py_;
+  std::int32_t seg_[kKept] = {-1, -1};
+  double t_[kKept] = {0.0, 0.0};
+  int next_ = 0;
+};
+
 }  // namespace runout::core

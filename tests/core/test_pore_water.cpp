@@ -484,12 +484,22 @@ TEST(PoreWater, PhreaticTableMatchesTheSurfaceBitForBit) {
       for (double f : {1e-9, 0.25, 0.5, 0.999})
         xs.push_back(w.surface_x_m[k] + f * (w.surface_x_m[k + 1] - w.surface_x_m[k]));
   }
-  for (const double x : xs) {
-    double y0 = 0, tx0 = 0, ty0 = 0, y1 = 0, tx1 = 0, ty1 = 0;
+  // With the hint of the call before (pore_pass() keeps one per block of disks): in order,
+  // backwards, and jumping about (every fifth point).
+  std::vector<double> order = xs;
+  order.insert(order.end(), xs.rbegin(), xs.rend());
+  for (std::size_t k = 0; k < xs.size(); ++k) order.push_back(xs[(5 * k) % xs.size()]);
+  std::size_t hint = 0;
+  for (const double x : order) {
+    double y0 = 0, tx0 = 0, ty0 = 0, y1 = 0, tx1 = 0, ty1 = 0, y2 = 0, tx2 = 0, ty2 = 0;
     phreatic_surface(w, x, y0, tx0, ty0);
     t.at(x, y1, tx1, ty1);
+    t.at(x, y2, tx2, ty2, hint);
     EXPECT_EQ(y0, y1) << "x = " << x;
     EXPECT_EQ(tx0, tx1) << "x = " << x;
     EXPECT_EQ(ty0, ty1) << "x = " << x;
+    EXPECT_EQ(y0, y2) << "x = " << x << " with the hint";
+    EXPECT_EQ(tx0, tx2) << "x = " << x << " with the hint";
+    EXPECT_EQ(ty0, ty2) << "x = " << x << " with the hint";
   }
 }
