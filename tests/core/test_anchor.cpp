@@ -88,10 +88,11 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 // With the bed anchored, the free disks move as with the bed merely fixed. The pairs and
 // bonds left out join two disks that cannot move, and the pair pass gives such a pair no
 // force anyway; the pairs left in keep their order, so each free disk's forces are the same
-// sums in the same order. Bit for bit, but for one thing: a pair's force comes out of the
-// vectorised loop's body or its scalar remainder depending on its place in the list, and the
-// compiler fuses multiply-adds differently in the two (built with -ffp-contract=off, this
-// scene's free disks came out identical to the last bit in both stages; measured). So the
+// sums in the same order. Bit for bit, but for one thing: the free disks first differed by
+// one ulp in the force of a disk whose two pairs sat at other places in the list, and built
+// with -ffp-contract=off this scene's free disks came out identical to the last bit in both
+// stages (measured). So the compiled pair loop fuses multiply-adds differently at different
+// places in the list (its vector and scalar paths, likely; not traced further). So the
 // bounds are on round-off, which the flow amplifies chaotically: after the settling stage
 // (3000 steps, 0.9 s) the largest difference (m, m/s or rad/s) was 3.6e-15 without and
 // 2.6e-11 with rolling resistance, bound 1e-9; after 500 steps of the breaking stage
