@@ -19,24 +19,46 @@ namespace {
 struct Grid {
   double x0 = 0.0, y0 = 0.0, h = 1.0;
   std::int64_t nx = 1, ny = 1;
+  // Compact numbering (a sparse box; rebuild()): each line numbers only its cells from its
+  // lowest occupied one (lo[l], across the line) to its highest; first[l] is the number of
+  // its first cell (lines + 1 entries). Null: every cell of the box is numbered.
+  const std::int64_t* lo = nullptr;
+  const std::uint32_t* first = nullptr;
   // Cells are numbered along the shorter side first (column-major when the grid is wider
   // than tall), so that particles sorted by cell have their neighbours in the next column
-  // only ~ny cells away: better cache locality for long, thin slopes and slabs.
+  // only ~ny cells away: better cache locality for long, thin slopes and slabs. A line is
+  // a column then (a row otherwise); a cell's place across it is its row (column).
   [[nodiscard]] bool column_major() const { return nx > ny; }
-  [[nodiscard]] std::int64_t index(std::int64_t cx_, std::int64_t cy_) const {
-    return column_major() ? cx_ * ny + cy_ : cy_ * nx + cx_;
-  }
-  [[nodiscard]] std::int64_t col(std::int64_t c) const { return column_major() ? c / ny : c % nx; }
-  [[nodiscard]] std::int64_t row(std::int64_t c) const { return column_major() ? c % ny : c / nx; }
+  [[nodiscard]] bool compact() const { return first != nullptr; }
+  [[nodiscard]] std::int64_t lines() const { return column_major() ? nx : ny; }
+  [[nodiscard]] std::int64_t across() const { return column_major() ? ny : nx; }
   [[nodiscard]] std::int64_t cx(double x) const {
     return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - x0) / h), 0, nx - 1);
   }
   [[nodiscard]] std::int64_t cy(double y) const {
     return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - y0) / h), 0, ny - 1);
   }
+  [[nodiscard]] std::int64_t index(std::int64_t cx_, std::int64_t cy_) const {  // every cell numbered
+    return column_major() ? cx_ * ny + cy_ : cy_ * nx + cx_;
+  }
+  [[nodiscard]] std::int64_t line_of(double x, double y) const { return column_major() ? cx(x) : cy(y); }
+  [[nodiscard]] std::int64_t place_of(double x, double y) const { return column_major() ? cy(y) : cx(x); }
+  // Cells in line l: from number first[l] (compact) or l * across().
+  [[nodiscard]] std::int64_t line_first(std::int64_t l) const { return compact() ? first[l] : l * across(); }
+  [[nodiscard]] std::int64_t line_lo(std::int64_t l) const { return compact() ? lo[l] : 0; }
+  [[nodiscard]] std::int64_t line_cells(std::int64_t l) const {
+    return compact() ? std::int64_t{first[l + 1]} - first[l] : across();
+  }
+  // The number of the cell at place m of line l; -1 when it is outside the line's span.
+  [[nodiscard]] std::int64_t number(std::int64_t l, std::int64_t m) const {
+    const std::int64_t k = m - line_lo(l);
+    return k >= 0 && k < line_cells(l) ? line_first(l) + k : -1;
+  }
+  [[nodiscard]] std::int64_t cell_count() const { return compact() ? first[lines()] : nx * ny; }
 };
 
-// A grid over [xmin, xmax] x [ymin, ymax] with cells of at least h and at most max_cells.
+// A grid over [xmin, xmax] x [ymin, ymax] with cells of at least h and at most max_cells
+// (0: cells of h).
 Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std::size_t max_cells) {
   Grid g;
   g.x0 = xmin;
@@ -44,7 +66,7 @@ Grid make_grid(double xmin, double xmax, double ymin, double ymax, double h, std
   const double wx = std::max(xmax - xmin, 0.0), wy = std::max(ymax - ymin, 0.0);
   g.h = h;
   // Widen the cells when the box is sparse, so the grid never exhausts memory.
-  while ((wx / g.h + 1.0) * (wy / g.h + 1.0) > static_cast<double>(max_cells)) g.h *= 2.0;
+  while (max_cells > 0 && (wx / g.h + 1.0) * (wy / g.h + 1.0) > static_cast<double>(max_cells)) g.h *= 2.0;
   g.nx = static_cast<std::int64_t>(wx / g.h) + 1;
   g.ny = static_cast<std::int64_t>(wy / g.h) + 1;
   return g;
@@ -194,6 +216,12 @@ void Simulation::rebuild() {
   std::vector<double> boxes(8 * static_cast<std::size_t>(nreq));  // per thread: x0, x1, y0, y1, 64 B apart
   double xmin = 0.0, ymin = 0.0, xmax = 0.0, ymax = 0.0;
   Grid g;
+  bool compact = false;  // a sparse box: each line's occupied span numbered (below)
+  // Cells of at least the largest cut-off: every listed pair lies in neighbouring cells.
+  const double cut_max = 2.0 * r_max_ + skin_ + range_;
+  const std::size_t max_cells = std::max<std::size_t>(2 * n, 64);           // every cell numbered
+  const std::size_t max_lines = std::max<std::size_t>(n, 64);               // compact
+  const std::size_t max_compact_cells = std::max<std::size_t>(4 * n, 1024);  // compact
 #pragma omp parallel num_threads(nreq) if (nreq > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -226,12 +254,86 @@ void Simulation::rebuild() {
         ymax = std::max(ymax, b[3]);
       }
       if (n == 0) xmin = xmax = ymin = ymax = 0.0;
-      g = make_grid(xmin, xmax, ymin, ymax, 2.0 * r_max_ + skin_ + range_, std::max<std::size_t>(2 * n, 64));
-      cell_start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
+      g = make_grid(xmin, xmax, ymin, ymax, cut_max, max_cells);
+      // A box too sparse for cells of the cut-off (a long slope that drops, disks spread
+      // along a runout): the cells keep the cut-off's side, as many lines as fit (at most
+      // max(n, 64)), and only each line's occupied span is numbered (below). Widened cells
+      // instead were 8 cut-offs wide on a Malin transect, and most candidates were beyond
+      // reach. Dense boxes keep every cell (the benchmark's scenes: the same lists, the
+      // same bits).
+      compact = g.h > cut_max;
+      if (compact) {
+        g = make_grid(xmin, xmax, ymin, ymax, cut_max, 0);
+        while (std::max(g.nx, g.ny) > static_cast<std::int64_t>(max_lines))
+          g = make_grid(xmin, xmax, ymin, ymax, 2.0 * g.h, 0);
+        grid_span_.resize(2 * static_cast<std::size_t>(nt) * static_cast<std::size_t>(g.lines()));
+      } else {
+        cell_start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
+      }
     });
+    if (compact) {
+      // Each thread's lowest and highest occupied cell of each line; merged on one thread.
+      const std::size_t nl = static_cast<std::size_t>(g.lines());
+      std::int64_t* lo = grid_span_.data() + 2 * static_cast<std::size_t>(t) * nl;
+      std::int64_t* hi = lo + nl;
+      std::fill(lo, lo + nl, std::numeric_limits<std::int64_t>::max());
+      std::fill(hi, hi + nl, std::numeric_limits<std::int64_t>::min());
+      for (std::size_t i = i0; i < i1; ++i) {
+        const std::size_t l = static_cast<std::size_t>(g.line_of(p_.x[i], p_.y[i]));
+        const std::int64_t m = g.place_of(p_.x[i], p_.y[i]);
+        lo[l] = std::min(lo[l], m);
+        hi[l] = std::max(hi[l], m);
+      }
+      build_sync_.arrive_and_wait(nt, [&] {
+        // The spans, and their cells' numbers; too many cells: wider cells, the spans
+        // found again over every disk (a box with a few far outliers in many lines).
+        auto number_spans = [&](std::size_t parts) {
+          const std::size_t L = static_cast<std::size_t>(g.lines());
+          grid_lo_.assign(L, 0);
+          grid_first_.assign(L + 1, 0);
+          for (std::size_t l = 0; l < L; ++l) {
+            std::int64_t a = std::numeric_limits<std::int64_t>::max(), b = std::numeric_limits<std::int64_t>::min();
+            for (std::size_t u = 0; u < parts; ++u) {
+              a = std::min(a, grid_span_[2 * u * L + l]);
+              b = std::max(b, grid_span_[2 * u * L + L + l]);
+            }
+            const std::int64_t cells = b >= a ? b - a + 1 : 0;
+            grid_lo_[l] = b >= a ? a : 0;
+            grid_first_[l + 1] = static_cast<std::uint32_t>(
+                std::min<std::int64_t>(grid_first_[l] + cells, std::numeric_limits<std::uint32_t>::max()));
+          }
+          return static_cast<std::size_t>(grid_first_[L]);
+        };
+        std::size_t cells = number_spans(static_cast<std::size_t>(nt));
+        while (cells > max_compact_cells) {
+          g = make_grid(xmin, xmax, ymin, ymax, 2.0 * g.h, 0);
+          const std::size_t L = static_cast<std::size_t>(g.lines());
+          grid_span_.resize(2 * L);
+          std::fill(grid_span_.begin(), grid_span_.begin() + L, std::numeric_limits<std::int64_t>::max());
+          std::fill(grid_span_.begin() + L, grid_span_.end(), std::numeric_limits<std::int64_t>::min());
+          for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t l = static_cast<std::size_t>(g.line_of(p_.x[i], p_.y[i]));
+            const std::int64_t m = g.place_of(p_.x[i], p_.y[i]);
+            grid_span_[l] = std::min(grid_span_[l], m);
+            grid_span_[L + l] = std::max(grid_span_[L + l], m);
+          }
+          cells = number_spans(1);
+        }
+        g.lo = grid_lo_.data();
+        g.first = grid_first_.data();
+        cell_start.assign(cells + 1, 0);
+      });
+    }
     auto bin = [&] {
-      for (std::size_t i = i0; i < i1; ++i)
-        cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
+      if (!compact) {
+        for (std::size_t i = i0; i < i1; ++i)
+          cell_of[i] = static_cast<std::uint32_t>(g.index(g.cx(p_.x[i]), g.cy(p_.y[i])));
+        return;
+      }
+      for (std::size_t i = i0; i < i1; ++i) {
+        const double x = p_.x[i], y = p_.y[i];
+        cell_of[i] = static_cast<std::uint32_t>(g.number(g.line_of(x, y), g.place_of(x, y)));
+      }
     };
     bin();
     if (!reorder)
@@ -259,6 +361,9 @@ void Simulation::rebuild() {
       bin();  // the disks this thread has just copied back
     }
   }
+  stats_.cell_size_m = g.h;
+  stats_.grid_cells = static_cast<std::uint64_t>(g.cell_count());
+  stats_.grid_compact = compact;
   if (reorder) {
     old_index.swap(sorted);
     std::vector<std::uint32_t>().swap(sorted);  // now the identity: not kept (peak memory)
@@ -356,13 +461,26 @@ void Simulation::rebuild() {
     const double xi = px[i], yi = py[i], ri = pr[i];
     const std::int64_t own = cell_of[i];
     if (half_stencil) {
-      const std::int64_t m = own % line, l = own / line;
       const std::uint32_t a0 = static_cast<std::uint32_t>(i) + 1;
-      const std::uint32_t a1 = cs[own + (m + 1 < line ? 2 : 1)];
-      std::uint32_t b0 = 0, b1 = 0;
-      if (l + 1 < lines) {
-        b0 = cs[own + line - (m > 0 ? 1 : 0)];
-        b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
+      std::uint32_t a1 = 0, b0 = 0, b1 = 0;
+      if (!compact) {
+        const std::int64_t m = own % line, l = own / line;
+        a1 = cs[own + (m + 1 < line ? 2 : 1)];
+        if (l + 1 < lines) {
+          b0 = cs[own + line - (m > 0 ? 1 : 0)];
+          b1 = cs[own + line + (m + 1 < line ? 2 : 1)];
+        }
+      } else {  // the same cells, where the lines' spans have them
+        const std::int64_t l = g.line_of(xi, yi), f = g.first[l];
+        a1 = cs[own + (own + 1 < std::int64_t{g.first[l + 1]} ? 2 : 1)];
+        if (l + 1 < lines) {
+          const std::int64_t m = own - f + g.lo[l], lo2 = g.lo[l + 1], f2 = g.first[l + 1];
+          const std::int64_t m0 = std::max(m - 1, lo2), m1 = std::min(m + 1, lo2 + (g.first[l + 2] - f2) - 1);
+          if (m0 <= m1) {
+            b0 = cs[f2 + m0 - lo2];
+            b1 = cs[f2 + m1 - lo2 + 1];
+          }
+        }
       }
       std::uint32_t* __restrict o = out.room(k + (a1 - a0) + (b1 - b0), k);
       if (anc != nullptr && anc[i]) {  // an anchored disk lists no anchored partner (anchor())
@@ -392,15 +510,17 @@ void Simulation::rebuild() {
     }
     // Not in cell order: the 3x3 cells through `sorted`, then the row is sorted.
     const std::size_t first = k;
-    const std::int64_t cxi = g.col(own), cyi = g.row(own);
-    const std::int64_t cx0 = std::max<std::int64_t>(cxi - 1, 0), cx1 = std::min(cxi + 1, g.nx - 1);
-    const std::int64_t cy0 = std::max<std::int64_t>(cyi - 1, 0), cy1 = std::min(cyi + 1, g.ny - 1);
+    const std::int64_t li = g.line_of(xi, yi), mi = g.place_of(xi, yi);
+    const std::int64_t l0 = std::max<std::int64_t>(li - 1, 0), l1 = std::min(li + 1, lines - 1);
+    const std::int64_t m0 = std::max<std::int64_t>(mi - 1, 0), m1 = std::min(mi + 1, line - 1);
     const std::uint32_t* __restrict idx = sorted.data();
     const bool ai = anc != nullptr && anc[i];
     std::uint32_t* row = out.room(k, k);
-    for (std::int64_t cy = cy0; cy <= cy1; ++cy)
-      for (std::int64_t cx = cx0; cx <= cx1; ++cx) {
-        const std::size_t c = static_cast<std::size_t>(g.index(cx, cy));
+    for (std::int64_t l = l0; l <= l1; ++l)
+      for (std::int64_t m = m0; m <= m1; ++m) {
+        const std::int64_t cn = g.number(l, m);
+        if (cn < 0) continue;  // outside the line's span: no disk there
+        const std::size_t c = static_cast<std::size_t>(cn);
         std::uint32_t* __restrict o = out.room(k + (cs[c + 1] - cs[c]), k);
         row = o;
         for (std::uint32_t s = cs[c]; s < cs[c + 1]; ++s) {

@@ -103,6 +103,12 @@ struct SearchStats {
   /// given (its previous count and a little more; rebuild()), so that the parts were joined
   /// through a new array. A count of builds; the lists and every result are the same.
   std::uint64_t list_parts_outgrown = 0;
+  /// The cell grid of the last list build: the cells' side [m] (at least the largest
+  /// cut-off, 2 r_max + skin + attraction range) and how many cells it numbered (a sparse
+  /// box numbers only each line's occupied span: the `compact` grid, rebuild()).
+  double cell_size_m = 0.0;
+  std::uint64_t grid_cells = 0;
+  bool grid_compact = false;
 };
 
 class Simulation {
@@ -337,6 +343,11 @@ class Simulation {
   // Scratch of the list build (rebuild()), kept from build to build: no allocation and no
   // page faults per build once the sizes settle.
   std::vector<std::uint32_t> cell_of_, cell_start_, sorted_, old_index_;
+  // The compact grid of a sparse box (rebuild()): per line, the first occupied cell across
+  // it and the number of its first cell (lines + 1); per thread, the lowest and highest
+  // occupied cell of each line among its disks.
+  std::vector<std::int64_t> grid_lo_, grid_span_;
+  std::vector<std::uint32_t> grid_first_;
   std::vector<std::vector<std::uint32_t>> scan_;  ///< partners per thread, where the list has no room
   std::vector<std::size_t> scan_off_;             ///< threads + 1: each thread's part of the new list
   std::vector<std::uint8_t> scan_spilled_;        ///< per thread: its part outgrew its room

@@ -15,6 +15,7 @@ add_executable(runout_core_tests
   test_team_sync.cpp
   test_particles.cpp
   test_anchor.cpp
+  test_neighbor_search.cpp
 )
 target_link_libraries(runout_core_tests PRIVATE runout::core GTest::gtest_main)
 gtest_discover_tests(runout_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
