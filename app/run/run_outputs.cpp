@@ -63,6 +63,7 @@ nlohmann::json transect_summary(const scenario::Scenario& sc, const TransectRun&
   j["wall_s"] = r.wall_s;
   j["runout_wall_s"] = r.runout_wall_s;
   j["sleep"] = {{"on", sc.run.sleep}, {"fell_asleep", r.fell_asleep}, {"woke", r.woke}};
+  j["neighbour_lists"] = {{"skin_m", r.skin_m}, {"builds", r.list_builds}, {"cell_size_m", r.cell_size_m}};
   j["resumed"] = r.resumed;
   j["trigger"] = r.trigger;
   j["material_parts_not_modelled"] = r.setup.unsupported;

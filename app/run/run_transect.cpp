@@ -127,7 +127,9 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   st.dt_safety = sc.run.dt_safety;
   st.gravity_y = -sc.run.gravity_m_s2;
   st.local_damping = sc.run.local_damping;
-  st.skin = std::max(0.2 * su.slope.packing.r_max_m, su.bond_gap_m);
+  // The list must hold every pair within the bond gap (core::Simulation::install_bonds).
+  st.skin = std::max(sc.run.skin_m > 0.0 ? sc.run.skin_m : 0.2 * su.slope.packing.r_max_m,
+                     su.bond_gap_m);
 
   double rmax = 0.0;
   for (double rad : r.slope.particles.radius) rmax = std::max(rmax, rad);
@@ -198,7 +200,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
                  {"settle_true_displacement_m", r.settle.true_displacement_m},
                  {"settle_true_limit_m", r.settle.true_limit_m},
                  {"settle_worst_from_m", r.settle_worst_from_m},
-                 {"t_trigger_s", sim.time()}};
+                 {"t_trigger_s", sim.time()},
+                 {"list_builds_at_trigger", static_cast<double>(sim.stats().rebuilds)}};
   } else {
     h = *header;
     r.recorder.emplace(ro, r.slope.ground, sim.particles());
@@ -247,6 +250,8 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
                                                               : sc.run.checkpoint_every_s;
   auto last_ckpt = Clock::now();
   const auto loop_start = Clock::now();
+  // The list builds since the trigger (the count is part of the kernel's state).
+  const auto builds_before = static_cast<std::uint64_t>(h.numbers["list_builds_at_trigger"]);
   const std::uint64_t step_start = step;
   auto t_after = [&] { return static_cast<double>(step) * dt; };
   auto write_ckpt = [&] {
@@ -326,6 +331,9 @@ TransectRun run_transect(const scenario::Scenario& sc, const TransectInput& inpu
   r.runout_wall_s = seconds_since(loop_start);
   r.fell_asleep = sim.stats().fell_asleep;
   r.woke = sim.stats().woke;
+  r.skin_m = sim.settings().skin;
+  r.list_builds = sim.stats().rebuilds - builds_before;
+  r.cell_size_m = sim.stats().cell_size_m;
   r.steps = step;
   r.simulated_s = t_after();
   r.complete = r.stop_reason != "step limit";

@@ -54,6 +54,9 @@ struct TransectRun {
   double runout_wall_s = 0.0;        ///< of which the runout loop after the trigger [s]
   std::uint64_t fell_asleep = 0;     ///< disks put to sleep during the runout (run.sleep)
   std::uint64_t woke = 0;            ///< sleeping disks woken during the runout
+  double skin_m = 0.0;               ///< Verlet skin of the neighbour lists [m]
+  std::uint64_t list_builds = 0;     ///< neighbour-list builds after the trigger
+  double cell_size_m = 0.0;          ///< side of the neighbour grid's cells at the last build [m]
   bool resumed = false;
   bool complete = false;             ///< false when stopped by RunControl::stop_after_steps
   std::size_t escaped = 0;          ///< disks that left the domain and were frozen there

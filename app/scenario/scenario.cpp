@@ -261,6 +261,7 @@ Run read_run(const SectionValues& sv) {
   r.stop_static_s = sv.number("stop_static_s");
   r.dt_s = sv.number("dt_s");
   r.dt_safety = sv.number("dt_safety");
+  r.skin_m = sv.number("skin_m");
   r.threads = static_cast<int>(sv.integer("threads"));
   r.seed = static_cast<std::uint64_t>(sv.integer("seed"));
   r.settle_local_damping = sv.number("settle_local_damping");

@@ -110,6 +110,7 @@ struct Run {
   double stop_static_s = 0.0;   ///< window of the "stands" stop [s]; 0 = never (run/static_watch.hpp)
   double dt_s = 0.0;              ///< 0 = auto
   double dt_safety = 0.0;
+  double skin_m = 0.0;            ///< Verlet skin [m]; 0 = 0.2 x largest radius (>= bond gap)
   int threads = 0;                ///< 0 = all cores
   std::uint64_t seed = 0;
   double settle_local_damping = 0.0;

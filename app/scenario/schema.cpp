@@ -199,6 +199,10 @@ std::vector<SectionSpec> build() {
      .description = "time step; 0 = dt_safety x the stable limit"},
     {.key = "run.dt_safety", .kind = K::Number, .default_value = ks.dt_safety, .min = gt(0),
      .max = le(1), .description = "fraction of the stable time step used when dt_s = 0"},
+    {.key = "run.skin_m", .unit = "m", .kind = K::Number, .default_value = 0.0, .min = ge(0),
+     .description = "Verlet skin of the neighbour lists, a speed option (the numbers change by "
+                    "round-off only): a larger skin lists more pairs and rebuilds less often; "
+                    "0 = 0.2 x the largest radius; never below the bond gap (docs/kernel.md)"},
     {.key = "run.threads", .kind = K::Integer, .default_value = std::int64_t{0}, .min = ge(0),
      .max = le(1024), .description = "OpenMP threads; 0 = all cores"},
     {.key = "run.seed", .kind = K::Integer, .default_value = std::int64_t{1}, .min = ge(0),

@@ -167,6 +167,7 @@ TEST(Scenario, DefaultsAreTheDeclaredOnes) {
   EXPECT_EQ(s.run.duration_s, 100.0);
   EXPECT_EQ(s.run.dt_s, ks.dt);
   EXPECT_EQ(s.run.dt_safety, ks.dt_safety);
+  EXPECT_EQ(s.run.skin_m, 0.0);  // 0.2 x the largest radius (run_transect.cpp)
   EXPECT_EQ(s.run.local_damping, ks.local_damping);
   EXPECT_EQ(s.run.gravity_m_s2, -ks.gravity_y);
   EXPECT_EQ(s.run.threads, 0);

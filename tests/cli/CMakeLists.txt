@@ -82,6 +82,12 @@ add_test(NAME cli.full_disk_gives_a_clear_error_and_no_partial_file
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
 set_tests_properties(cli.full_disk_gives_a_clear_error_and_no_partial_file PROPERTIES
                      ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "no partial files")
+# run.skin_m reaches the kernel (transect.json's neighbour_lists) and a larger skin builds less.
+add_test(NAME cli.run_skin_option_reaches_the_lists
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_skin.sh $<TARGET_FILE:runout>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_run.toml ${CMAKE_CURRENT_BINARY_DIR}/run_skin)
+set_tests_properties(cli.run_skin_option_reaches_the_lists PROPERTIES
+                     ENVIRONMENT "${RUNOUT_TEST_ENV}" PASS_REGULAR_EXPRESSION "skin reaches the kernel")
 # The same scenario run twice gives the same summary.json (wall times aside).
 add_test(NAME cli.run_twice_gives_identical_summary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.sh $<TARGET_FILE:runout>
