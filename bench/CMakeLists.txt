@@ -19,3 +19,8 @@ target_link_libraries(runout_cpu_gaps PRIVATE Threads::Threads)
 # set each (Particles::reorder_part(); bench/RESULTS.md, 2026-12-24 morning).
 add_executable(runout_halves_copy halves_copy.cpp)
 target_link_libraries(runout_halves_copy PRIVATE Threads::Threads)
+# The figures' PNG writer against Cairo's (app/io/png_file.hpp; bench/RESULTS.md, 2026-12-25).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_executable(runout_png_writer png_writer.cpp)
+target_link_libraries(runout_png_writer PRIVATE runout::io_png PkgConfig::CAIRO)

@@ -44,6 +44,6 @@ add_library(runout::maps ALIAS runout_maps)
 target_include_directories(runout_maps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(runout_maps
   PUBLIC runout::options
-  PRIVATE runout::io_atomic CGAL::CGAL GDAL::GDAL OpenSSL::Crypto PkgConfig::CAIRO
+  PRIVATE runout::io_atomic runout::io_png CGAL::CGAL GDAL::GDAL OpenSSL::Crypto PkgConfig::CAIRO
           PkgConfig::tomlplusplus)
 # ---- end map step ----------------------------------------------------------------------

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/png_file.hpp"
 #include "maps/error.hpp"
 #include "maps/vectors.hpp"
 
@@ -253,14 +255,11 @@ void write_quicklook_png(const std::filesystem::path& path, const HazardRasters&
 
   cairo_destroy(cr);
   cairo_surface_destroy(img);
-  cairo_surface_flush(surf);
-  cairo_status_t st = CAIRO_STATUS_SUCCESS;
+  const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owned(surf, &cairo_surface_destroy);
   io::write_via_temporary(path, [&](const std::string& tmp) {
-    st = cairo_surface_write_to_png(surf, tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw MapError(path.string() + ": cannot write the PNG: " + cairo_status_to_string(st));
+    const std::string err = io::write_png(tmp, surf);
+    if (!err.empty()) throw MapError(path.string() + ": cannot write the PNG: " + err);
   });
-  cairo_surface_destroy(surf);
 }
 
 }  // namespace runout::maps

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
+#include "app/io/png_file.hpp"
 
 namespace runout::io::plot {
 
@@ -30,14 +30,7 @@ Canvas::Canvas(int width_px, int height_px, const std::string& what) : w_(width_
   cairo_paint(cr_.get());
 }
 
-void Canvas::write(const std::filesystem::path& path) const {
-  cairo_surface_flush(surface_.get());
-  write_via_temporary(path, [&](const std::string& tmp) {
-    const cairo_status_t st = cairo_surface_write_to_png(surface_.get(), tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw IoError(path.string() + ": cannot write the PNG: " + cairo_status_to_string(st));
-  });
-}
+void Canvas::write(const std::filesystem::path& path) const { write_png_file(path, surface_.get()); }
 
 void colour(cairo_t* cr, Rgb c, double alpha) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 

@@ -9,9 +9,9 @@
 #include <memory>
 #include <numbers>
 
-#include "app/io/atomic_file.hpp"
 #include "app/io/error.hpp"
 #include "app/io/plot.hpp"
+#include "app/io/png_file.hpp"
 
 // LeakSanitizer (sanitizer builds only): fontconfig, which Cairo's text API initialises,
 // keeps its configuration in process-wide caches that only FcFini() frees, and they are
@@ -409,12 +409,7 @@ void write_section_png(const std::filesystem::path& path, const SlopeData& s,
            pv.created_by,
        11);
 
-  cairo_surface_flush(surface.get());
-  write_via_temporary(path, [&](const std::string& tmp) {
-    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw IoError(path.string() + ": cannot write the PNG: " + cairo_status_to_string(st));
-  });
+  write_png_file(path, surface.get());
 }
 
 }  // namespace runout::io

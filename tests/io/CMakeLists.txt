@@ -10,6 +10,7 @@ add_executable(runout_io_tests
   test_hdf5_slope.cpp
   test_geopackage.cpp
   test_section_png.cpp
+  test_png_file.cpp
   test_cmd_transect.cpp
   test_cmd_prepare_outputs.cpp
 )
