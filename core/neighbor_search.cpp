@@ -726,6 +726,10 @@ void Simulation::rebuild() {
     const std::uint8_t* __restrict wtc = wc_.touching.data();
     std::uint32_t* __restrict st = wnext.start.data();
     const bool rolling = rolling_;
+    // An anchored disk feels no wall while the walls stand still (particle_range() skips
+    // fixed disks then): it gets no candidates. set_wall_velocity() asks for a build when
+    // they start to move.
+    const std::uint8_t* __restrict no_walls = walls_move() ? nullptr : anc;
 #pragma omp parallel num_threads(nthreads)
     {
       const int t = omp_get_thread_num();
@@ -735,6 +739,10 @@ void Simulation::rebuild() {
       if (t > 0) out.clear_candidates();
       std::vector<std::int32_t> feats;
       for (std::size_t i = i0; i < i1; ++i) {
+        if (no_walls != nullptr && no_walls[i]) {
+          st[i + 1] = 0;
+          continue;
+        }
         const double xi = px[i], yi = py[i];
         const double reach = pr[i] + skin;
         feats.clear();

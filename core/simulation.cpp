@@ -267,8 +267,11 @@ Simulation::Simulation(Particles particles, Walls walls, MaterialTable materials
 void Simulation::set_wall_velocity(int k, double vx, double vy) {
   if (k < 0 || k >= w_.polyline_count())
     throw InputError("wall " + std::to_string(k) + " does not exist");
+  const bool moved = walls_move();
   w_.velocity_x[k] = vx;
   w_.velocity_y[k] = vy;
+  // Anchored disks have no wall candidates while the walls stand still (rebuild()).
+  if (!anchored_id_.empty() && !moved && walls_move()) needs_rebuild_ = true;
   wake_all();
 }
 
@@ -1876,6 +1879,7 @@ void Simulation::anchor(const std::vector<std::uint32_t>& ids) {
   }
   if (any) drop_bonds(drop);
   drop_anchored_pairs();
+  drop_anchored_walls();
 }
 
 std::size_t Simulation::anchored_count() const {
@@ -1939,6 +1943,35 @@ void Simulation::drop_anchored_pairs() {
     for (auto* v : {&l.out_fx, &l.out_fy, &l.out_mi, &l.out_mj}) v->resize(kept);
   choose_pair_chunks();
   skip_valid_ = false;  // other pair blocks
+}
+
+void Simulation::drop_anchored_walls() {
+  // As rebuild() lists them: no wall candidates for an anchored disk while the walls stand
+  // still (a fixed disk feels none then). The other rows keep their order.
+  const std::size_t n = p_.size();
+  WallList& l = wc_;
+  if (anchored_.size() != n || l.start.size() != n + 1 || walls_move()) return;
+  const std::size_t nw = l.size();
+  const bool roll = l.hist_r.size() == nw;
+  std::uint32_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t q0 = l.start[i], q1 = l.start[i + 1];
+    l.start[i] = kept;
+    if (anchored_[i]) continue;
+    for (std::uint32_t q = q0; q < q1; ++q, ++kept) {
+      if (kept == q) continue;
+      l.feature[kept] = l.feature[q];
+      l.hist_t[kept] = l.hist_t[q];
+      if (roll) l.hist_r[kept] = l.hist_r[q];
+      l.touching[kept] = l.touching[q];
+    }
+  }
+  l.start[n] = kept;
+  if (kept == nw) return;
+  l.feature.resize(kept);
+  l.hist_t.resize(kept);
+  if (roll) l.hist_r.resize(kept);
+  l.touching.resize(kept);
 }
 
 // ---------------------------------------------------------------------------------------

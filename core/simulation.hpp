@@ -311,6 +311,8 @@ class Simulation {
   void map_anchored();
   /// Removes the pairs of two anchored disks from the current list, in place.
   void drop_anchored_pairs();
+  /// Drops the wall candidates of anchored disks while the walls stand still (in place).
+  void drop_anchored_walls();
   void build_bond_index();
   void rebuild();
   /// The wall grid for particle centres in [pxmin, pxmax] x [pymin, pymax] [m].

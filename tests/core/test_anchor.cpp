@@ -157,6 +157,41 @@ TEST(Anchor, LaterAnchoringDropsTheBedsOwnBondsAndPairs) {
   EXPECT_GE(sim.stats().rebuilds, 2u);
 }
 
+// While the walls stand still, a fixed disk feels none (particle_range() skips it), so an
+// anchored one gets no wall candidates at all; once a wall moves, the next list gives them
+// back, and the wall feels the bed as it does merely fixed. The bed alone, each disk 1 mm
+// into the floor, the floor then sliding at 0.2 m/s: the floor's force is the same to the
+// last bit (the bed's pairs, left out when anchored, carry no force between two fixed disks
+// either way), and not zero.
+TEST(Anchor, AnchoredDisksFeelTheWallsOnceTheyMove) {
+  const Material m = bonded(0.0);
+  Particles bed;
+  for (int k = 0; k < kBed; ++k) {
+    bed.add(0.5 + k * 1.0, 0.5 - 1e-3, 0.5, m.density);
+    bed.fix(bed.size() - 1);
+  }
+  Settings s;
+  s.dt = 1e-4;
+  Simulation a(bed, box(kBed * 1.0), table_of(m), s);
+  Simulation b = a;
+  a.anchor(bed_ids());
+  for (Simulation* x : {&a, &b}) x->run(10);
+  EXPECT_EQ(a.wall_contacts().size(), 0u) << "anchored: no wall candidates while the walls stand still";
+  EXPECT_GE(b.wall_contacts().size(), static_cast<std::size_t>(kBed));
+  for (Simulation* x : {&a, &b}) {
+    x->set_wall_velocity(0, 0.2, 0.0);
+    x->run(10);
+  }
+  EXPECT_GE(a.wall_contacts().size(), static_cast<std::size_t>(kBed));
+  double afx = 0.0, afy = 0.0, bfx = 0.0, bfy = 0.0;
+  a.wall_force(0, afx, afy);
+  b.wall_force(0, bfx, bfy);
+  EXPECT_LT(afy, 0.0) << "the bed presses on the floor";
+  EXPECT_EQ(afx, bfx);
+  EXPECT_EQ(afy, bfy);
+  EXPECT_EQ(a.contact_count(), b.contact_count());
+}
+
 // Bad input: an unknown id, a free disk, a fixed disk that moves; and a bed disk set moving
 // after it was anchored is refused at the next list build. Each message names the disk.
 TEST(Anchor, RefusesDisksThatAreNotFixedAndAtRest) {
