@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 #include "core/simulation.hpp"
 
@@ -75,6 +76,21 @@ inline Simulation box_of_disks(const Material& mat, int nx, int ny, double v_sca
   const double W = nx + 0.0, H = 3.0 * ny;
   w.add_polyline({0.0, 0.0, W, W}, {H, 0.0, 0.0, H});
   return Simulation(std::move(p), std::move(w), table_of(mat), s);
+}
+
+/// x, y, vx, vy and omega of each particle, by id (5 per particle): the state to compare
+/// between runs whose particles are stored in other orders.
+inline std::vector<double> state_by_id(const Particles& q) {
+  std::vector<double> s(5 * q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    double* d = s.data() + 5 * q.id[i];
+    d[0] = q.x[i];
+    d[1] = q.y[i];
+    d[2] = q.vx[i];
+    d[3] = q.vy[i];
+    d[4] = q.omega[i];
+  }
+  return s;
 }
 
 /// Largest |force| on polyline k of the simulation at the last evaluation [N].

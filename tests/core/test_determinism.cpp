@@ -20,20 +20,6 @@ struct Final {
   std::size_t pair_blocks = 0;    // blocks of Simulation::kBlock pairs
 };
 
-// x, y, vx, vy and omega of each particle, by id (5 per particle).
-std::vector<double> state_by_id(const Particles& q) {
-  std::vector<double> s(5 * q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    double* d = s.data() + 5 * q.id[i];
-    d[0] = q.x[i];
-    d[1] = q.y[i];
-    d[2] = q.vx[i];
-    d[3] = q.vy[i];
-    d[4] = q.omega[i];
-  }
-  return s;
-}
-
 // Positions by id and the pair pass's chunking at the end; restores the thread count.
 Final final_of(const Simulation& sim) {
   Final f;

@@ -179,17 +179,7 @@ std::pair<std::vector<double>, SearchStats> thrown_band(int threads, double skin
   Simulation sim(p, w, table_of(linear_material(1e7, 0.5, 0.2)), st);
   sim.run(1000);
   omp_set_num_threads(omp_get_num_procs());
-  std::vector<double> state(5 * p.size());
-  const Particles& q = sim.particles();
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    double* d = state.data() + 5 * q.id[i];
-    d[0] = q.x[i];
-    d[1] = q.y[i];
-    d[2] = q.vx[i];
-    d[3] = q.vy[i];
-    d[4] = q.omega[i];
-  }
-  return {state, sim.stats()};
+  return {state_by_id(sim.particles()), sim.stats()};
 }
 
 // The skin sets which pairs are listed beyond contact and in what order, so it changes the
