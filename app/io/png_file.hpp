@@ -3,7 +3,7 @@
 // plots), written with libpng at zlib level 1 without row filters. Cairo's own writer
 // (cairo_surface_write_to_png) uses zlib's default level and tries every filter on every
 // row: on a run's four 1600 x 900 figures that took ~9 % of a Malin demo transect's
-// instructions; this one is 4-6x as fast for files 10-25 % larger (bench/RESULTS.md,
+// instructions; this one wrote them 3.8-4.3x as fast, files 14-25 % larger (bench/RESULTS.md,
 // 2026-12-25 session 30).
 #include <cairo.h>
 
