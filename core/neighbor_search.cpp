@@ -272,18 +272,23 @@ void Simulation::rebuild() {
       }
     });
     if (compact) {
-      // Each thread's lowest and highest occupied cell of each line; merged on one thread.
-      const std::size_t nl = static_cast<std::size_t>(g.lines());
-      std::int64_t* lo = grid_span_.data() + 2 * static_cast<std::size_t>(t) * nl;
-      std::int64_t* hi = lo + nl;
-      std::fill(lo, lo + nl, std::numeric_limits<std::int64_t>::max());
-      std::fill(hi, hi + nl, std::numeric_limits<std::int64_t>::min());
-      for (std::size_t i = i0; i < i1; ++i) {
-        const std::size_t l = static_cast<std::size_t>(g.line_of(p_.x[i], p_.y[i]));
-        const std::int64_t m = g.place_of(p_.x[i], p_.y[i]);
-        lo[l] = std::min(lo[l], m);
-        hi[l] = std::max(hi[l], m);
-      }
+      // Part u's lowest and highest occupied cell of each line over disks [a, b), into
+      // grid_span_ (lines lows, then lines highs, per part).
+      auto find_spans = [&](std::size_t u, std::size_t a, std::size_t b) {
+        const std::size_t nl = static_cast<std::size_t>(g.lines());
+        std::int64_t* lo = grid_span_.data() + 2 * u * nl;
+        std::int64_t* hi = lo + nl;
+        std::fill(lo, lo + nl, std::numeric_limits<std::int64_t>::max());
+        std::fill(hi, hi + nl, std::numeric_limits<std::int64_t>::min());
+        for (std::size_t i = a; i < b; ++i) {
+          const std::size_t l = static_cast<std::size_t>(g.line_of(p_.x[i], p_.y[i]));
+          const std::int64_t m = g.place_of(p_.x[i], p_.y[i]);
+          lo[l] = std::min(lo[l], m);
+          hi[l] = std::max(hi[l], m);
+        }
+      };
+      // Each thread's spans; merged on one thread.
+      find_spans(static_cast<std::size_t>(t), i0, i1);
       build_sync_.arrive_and_wait(nt, [&] {
         // The spans, and their cells' numbers; too many cells: wider cells, the spans
         // found again over every disk (a box with a few far outliers in many lines).
@@ -307,16 +312,8 @@ void Simulation::rebuild() {
         std::size_t cells = number_spans(static_cast<std::size_t>(nt));
         while (cells > max_compact_cells) {
           g = make_grid(xmin, xmax, ymin, ymax, 2.0 * g.h, 0);
-          const std::size_t L = static_cast<std::size_t>(g.lines());
-          grid_span_.resize(2 * L);
-          std::fill(grid_span_.begin(), grid_span_.begin() + L, std::numeric_limits<std::int64_t>::max());
-          std::fill(grid_span_.begin() + L, grid_span_.end(), std::numeric_limits<std::int64_t>::min());
-          for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t l = static_cast<std::size_t>(g.line_of(p_.x[i], p_.y[i]));
-            const std::int64_t m = g.place_of(p_.x[i], p_.y[i]);
-            grid_span_[l] = std::min(grid_span_[l], m);
-            grid_span_[L + l] = std::max(grid_span_[L + l], m);
-          }
+          grid_span_.resize(2 * static_cast<std::size_t>(g.lines()));
+          find_spans(0, 0, n);
           cells = number_spans(1);
         }
         g.lo = grid_lo_.data();

@@ -11,7 +11,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libcgal-dev libgdal-dev gdal-bin libhdf5-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev libcairo2-dev
-  libpng-dev  # figures: PNG written with libpng at a fast zlib level (app/io/png_file.hpp)
+  libpng-dev zlib1g-dev  # figures: PNG written with libpng at a fast zlib level (app/io/png_file.hpp)
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev  # maps: SHA-256 of the scenario file in raster metadata (OpenSSL libcrypto)
   libopenmpi-dev openmpi-bin  # `mpirun -np N runout map`: transect batches over ranks
