@@ -1349,7 +1349,8 @@ void Simulation::wall_contacts(std::size_t i, WallTally& t, double* wfx, double*
   const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
   // Contact test of candidate q; also gives the closest point.
   PointProbe probe(w_, xi, yi);
-  auto touches = [&](std::uint32_t q, double& cx, double& cy) {
+  // Inlined: as a call it cost ~13 of the ~74 instructions a probe took in a Malin run.
+  auto touches = [&](std::uint32_t q, double& cx, double& cy) __attribute__((always_inline)) {
     return probe.closest_point(wc_.feature[q], cx, cy) &&
            (cx - xi) * (cx - xi) + (cy - yi) * (cy - yi) < ri * ri;
   };

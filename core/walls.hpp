@@ -56,40 +56,54 @@ bool closest_point(const Walls& w, std::int32_t feature, double px, double py, d
 /// neighbours follow each other). The same arithmetic, so the same bits.
 class PointProbe {
  public:
-  PointProbe(const Walls& w, double px, double py) : w_(w), px_(px), py_(py) {}
+  PointProbe(const Walls& w, double px, double py)
+      : vx_(w.vx.data()), vy_(w.vy.data()), poly_(w.polyline.data()),
+        nv_(static_cast<std::int32_t>(w.vx.size())), px_(px), py_(py) {}
   [[gnu::always_inline]] bool closest_point(std::int32_t feature, double& cx, double& cy) {
     const std::int32_t k = feature >> 1;
     if (feature & 1) {
       const double t = project(k);
       if (!(t > 0.0 && t < 1.0)) return false;
-      cx = w_.vx[k] + t * (w_.vx[k + 1] - w_.vx[k]);
-      cy = w_.vy[k] + t * (w_.vy[k + 1] - w_.vy[k]);
+      cx = vx_[k] + t * (vx_[k + 1] - vx_[k]);
+      cy = vy_[k] + t * (vy_[k + 1] - vy_[k]);
       return true;
     }
-    if (w_.has_incoming(k) && project(k - 1) < 1.0) return false;
-    if (w_.has_segment(k) && project(k) > 0.0) return false;
-    cx = w_.vx[k];
-    cy = w_.vy[k];
+    // Walls::has_incoming() and has_segment(), on the probe's own pointers. Either test
+    // rules the vertex out; the one already projected goes first, which gives the same
+    // answer with fewer projections: over a segment's interior, its first vertex needs only
+    // that segment's projection (which the interior needs next) and its last none.
+    const bool in = k > 0 && poly_[k - 1] == poly_[k];
+    const bool out = k + 1 < nv_ && poly_[k + 1] == poly_[k];
+    if (in && kept(k - 1) && project(k - 1) < 1.0) return false;
+    if (out && project(k) > 0.0) return false;
+    if (in && project(k - 1) < 1.0) return false;
+    cx = vx_[k];
+    cy = vy_[k];
     return true;
   }
 
  private:
+  [[gnu::always_inline]] bool kept(std::int32_t a) const { return seg_[0] == a || seg_[1] == a; }
   // Projection parameter of the point on the segment from vertex a to vertex a+1.
   [[gnu::always_inline]] double project(std::int32_t a) {
-    for (int m = 0; m < kKept; ++m)
-      if (seg_[m] == a) return t_[m];
-    const double ex = w_.vx[a + 1] - w_.vx[a], ey = w_.vy[a + 1] - w_.vy[a];
-    const double t = ((px_ - w_.vx[a]) * ex + (py_ - w_.vy[a]) * ey) / (ex * ex + ey * ey);
+    if (seg_[0] == a) return t_[0];
+    if (seg_[1] == a) return t_[1];
+    const double ex = vx_[a + 1] - vx_[a], ey = vy_[a + 1] - vy_[a];
+    const double t = ((px_ - vx_[a]) * ex + (py_ - vy_[a]) * ey) / (ex * ex + ey * ey);
     seg_[next_] = a;
     t_[next_] = t;
-    next_ = (next_ + 1) % kKept;
+    next_ ^= 1;
     return t;
   }
-  static constexpr int kKept = 2;
-  const Walls& w_;
+  // Raw pointers, not the Walls: through the vectors the compiler reloaded each data pointer
+  // after every store to the probe's cache.
+  const double* vx_;
+  const double* vy_;
+  const std::int32_t* poly_;
+  std::int32_t nv_;
   double px_, py_;
-  std::int32_t seg_[kKept] = {-1, -1};
-  double t_[kKept] = {0.0, 0.0};
+  std::int32_t seg_[2] = {-1, -1};  // the last two segments projected, and their parameters
+  double t_[2] = {0.0, 0.0};
   int next_ = 0;
 };
 

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
 
 #include "tests/core/scene.hpp"
 
@@ -118,4 +121,90 @@ TEST(Walls, KeptWallGridFollowsADiskFarAcrossIt) {
   // 25 m, so the grid's box (1.6 m beyond the disk) was left ~15 times.
   EXPECT_GE(sim.stats().rebuilds, 400u);
   EXPECT_GT(steps, sim.stats().rebuilds);
+}
+
+// PointProbe (the force pass's test of a disk's candidates) against the definition in
+// walls.hpp, written out afresh: a segment owns the points that project strictly inside
+// it, a vertex those beyond its incoming segment (t >= 1) and before its outgoing one
+// (t <= 0). The walls have a convex and a concave kink, a collinear joint and a second
+// polyline whose first vertex follows the first one's last in the vertex arrays (they
+// must not be taken for a joint). Points are scattered around the walls and each is probed
+// on random sorted subsets of the features, as the candidate lists are, so the probe's
+// cache of projections is exercised in every order it meets. Same arithmetic, so the
+// answers and the closest points must be exactly equal; and along any one polyline's
+// collinear joint exactly one feature owns a point.
+TEST(Walls, ProbeAgreesWithTheFeatureRegionsExactly) {
+  Walls w;
+  // Vertex 1 a collinear joint, vertex 2 a convex crest, vertex 3 a concave foot.
+  w.add_polyline({-4.0, -1.0, 0.0, 2.0, 4.0}, {0.0, 0.0, 0.0, -1.0, -1.0});
+  w.add_polyline({4.5, 7.0}, {0.5, -1.0});
+  const auto nv = static_cast<std::int32_t>(w.vertex_count());
+  auto t_of = [&](std::int32_t a, double px, double py) {
+    const double ex = w.vx[a + 1] - w.vx[a], ey = w.vy[a + 1] - w.vy[a];
+    return ((px - w.vx[a]) * ex + (py - w.vy[a]) * ey) / (ex * ex + ey * ey);
+  };
+  auto owns = [&](std::int32_t f, double px, double py, double& cx, double& cy) {
+    const std::int32_t k = f >> 1;
+    if (f & 1) {
+      if (!w.has_segment(k)) return false;
+      const double t = t_of(k, px, py);
+      if (!(t > 0.0 && t < 1.0)) return false;
+      cx = w.vx[k] + t * (w.vx[k + 1] - w.vx[k]);
+      cy = w.vy[k] + t * (w.vy[k + 1] - w.vy[k]);
+      return true;
+    }
+    if (w.has_incoming(k) && !(t_of(k - 1, px, py) >= 1.0)) return false;
+    if (w.has_segment(k) && !(t_of(k, px, py) <= 0.0)) return false;
+    cx = w.vx[k];
+    cy = w.vy[k];
+    return true;
+  };
+  std::vector<std::int32_t> features;  // every feature: vertices, and segment interiors
+  for (std::int32_t k = 0; k < nv; ++k) {
+    features.push_back(vertex_feature(k));
+    if (w.has_segment(k)) features.push_back(segment_feature(k));
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(-5.0, 8.0), uy(-2.0, 3.0);
+  std::bernoulli_distribution take(0.5);
+  std::size_t probes = 0;
+  std::vector<std::size_t> owned_by(static_cast<std::size_t>(2 * nv), 0);
+  for (int n = 0; n < 4000; ++n) {
+    const double px = ux(rng), py = uy(rng);
+    for (int subset = 0; subset < 4; ++subset) {
+      PointProbe probe(w, px, py);
+      for (const std::int32_t f : features) {
+        if (subset > 0 && !take(rng)) continue;
+        double cx = 0.0, cy = 0.0, rx = 0.0, ry = 0.0;
+        const bool got = probe.closest_point(f, cx, cy);
+        const bool want = owns(f, px, py, rx, ry);
+        ++probes;
+        ASSERT_EQ(got, want) << "feature " << f << " at (" << px << ", " << py << ")";
+        if (!want) continue;
+        ++owned_by[static_cast<std::size_t>(f)];
+        ASSERT_EQ(cx, rx) << "feature " << f;
+        ASSERT_EQ(cy, ry) << "feature " << f;
+      }
+    }
+  }
+  // Along the collinear joint (vertex 1, between segments 0 and 1, on y = 0) exactly one of
+  // the three features owns each point that projects onto (-4, 0): the vertex's region is
+  // the single line x = -1.
+  std::uniform_real_distribution<double> along(-3.999, -0.001);
+  for (int n = 0; n < 2000; ++n) {
+    const double px = n % 10 == 0 ? -1.0 : along(rng), py = uy(rng);
+    PointProbe probe(w, px, py);
+    double cx, cy, rx, ry;
+    int n_own = 0;
+    for (const std::int32_t f : {segment_feature(0), vertex_feature(1), segment_feature(1)}) {
+      const bool got = probe.closest_point(f, cx, cy);
+      ASSERT_EQ(got, owns(f, px, py, rx, ry)) << "feature " << f << " at (" << px << ", " << py << ")";
+      if (got) ++owned_by[static_cast<std::size_t>(f)];
+      n_own += got ? 1 : 0;
+    }
+    ASSERT_EQ(n_own, 1) << "at (" << px << ", " << py << ")";
+  }
+  // The scatter reaches every feature's region (else a branch of the probe went untested).
+  for (const std::int32_t f : features) EXPECT_GT(owned_by[f], 0u) << "feature " << f;
+  EXPECT_GT(probes, 30000u);
 }
