@@ -91,24 +91,4 @@ PhreaticTable::PhreaticTable(const PoreWater& w) : x_(w.surface_x_m), y_(w.surfa
   }
 }
 
-void PhreaticTable::at(double x, double& y, double& tx, double& ty, std::size_t& hint) const {
-  tx = 1.0;
-  ty = 0.0;
-  if (x <= x_.front()) {
-    y = y_.front();
-    return;
-  }
-  if (x >= x_.back()) {
-    y = y_.back();
-    return;
-  }
-  // k: the first vertex beyond x (upper_bound), 1 <= k < size here.
-  std::size_t k = hint;
-  if (!(k >= 1 && k < x_.size() && x_[k - 1] <= x && x < x_[k]))
-    hint = k = static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
-  y = y_[k - 1] + (x - x_[k - 1]) * slope_[k - 1];
-  tx = tx_[k - 1];
-  ty = ty_[k - 1];
-}
-
 }  // namespace runout::core

@@ -44,6 +44,7 @@
 // suction above the phreatic line, water flowing with the particles, and fluid forces on
 // walls. The forces do work, booked as Energy::work_pore_water (buoyancy, seepage) and
 // Energy::dissipated_pore_drag (drag).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -89,8 +90,27 @@ class PhreaticTable {
   }
   /// The same, trying the segment of the last call first: hint is the index it found
   /// (0 before the first call; the caller keeps it). The same segment as a search, so the
-  /// same bits; disks in cell order mostly share or neighbour their segment.
-  void at(double x, double& y, double& tx, double& ty, std::size_t& hint) const;
+  /// same bits; disks in cell order mostly share or neighbour their segment. Inline: the
+  /// pore pass calls it for every mobile disk each step.
+  void at(double x, double& y, double& tx, double& ty, std::size_t& hint) const {
+    tx = 1.0;
+    ty = 0.0;
+    if (x <= x_.front()) {
+      y = y_.front();
+      return;
+    }
+    if (x >= x_.back()) {
+      y = y_.back();
+      return;
+    }
+    // k: the first vertex beyond x (upper_bound), 1 <= k < size here.
+    std::size_t k = hint;
+    if (!(k >= 1 && k < x_.size() && x_[k - 1] <= x && x < x_[k]))
+      hint = k = static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
+    y = y_[k - 1] + (x - x_[k - 1]) * slope_[k - 1];
+    tx = tx_[k - 1];
+    ty = ty_[k - 1];
+  }
 
  private:
   std::vector<double> x_, y_;         ///< the vertices [m]

@@ -2028,9 +2028,19 @@ void Simulation::pore_pass() {
   const double seep_scale = 1.0 / (1.0 - pw_.porosity);  // V_s / V
   const bool has_surface = pw_.surface_x_m.size() >= 2;
   const PoreWater::Seepage mode = pw_.seepage;
+  const bool saturated_all = pw_.saturated_all, below_only = pw_.seepage_below_surface_only;
   const double dt = dt_;
   const bool e = s_.track_energy;
   const std::uint8_t* still = skip_valid_ && sleeping_ > 0 ? asleep_.data() : nullptr;
+  // Raw pointers: through the vectors the loop reloaded them after each store.
+  const double* __restrict px = p_.x.data();
+  const double* __restrict py = p_.y.data();
+  const double* __restrict pvx = p_.vx.data();
+  const double* __restrict pvy = p_.vy.data();
+  const double* __restrict prad = p_.radius.data();
+  const double* __restrict pim = p_.inv_mass.data();
+  double* __restrict out_fx = pore_fx_.data();
+  double* __restrict out_fy = pore_fy_.data();
   for_each_index(nb, static_cast<std::int64_t>(n) >= s_.parallel_min, [&](std::int64_t b) {
     double work = 0.0, dissipated = 0.0;
     std::size_t segment = 0;  // the phreatic segment of the last disk (PhreaticTable::at())
@@ -2039,16 +2049,16 @@ void Simulation::pore_pass() {
       if (still != nullptr && still[i] == 2) continue;  // at rest in place: the same forces, no work
       double fx = 0.0, fy = 0.0;
       double ys = 0.0, tx = 1.0, ty = 0.0;
-      const bool mobile = p_.inv_mass[i] > 0.0;  // a fixed disk feels no water
-      if (mobile && has_surface) pw_table_.at(p_.x[i], ys, tx, ty, segment);
-      const bool wet = mobile && (pw_.saturated_all || p_.y[i] < ys);
+      const bool mobile = pim[i] > 0.0;  // a fixed disk feels no water
+      if (mobile && has_surface) pw_table_.at(px[i], ys, tx, ty, segment);
+      const bool wet = mobile && (saturated_all || py[i] < ys);
       if (wet) {
-        const double r = p_.radius[i];
+        const double r = prad[i];
         const double v = std::numbers::pi * r * r;  // solid volume per metre [m^2]
         // (a) buoyancy: -rho_w V g
         double bx = -rho_w * v * gx, by = -rho_w * v * gy;
         // (b) seepage
-        const bool seeps = !pw_.seepage_below_surface_only || p_.y[i] < ys;
+        const bool seeps = !below_only || py[i] < ys;
         if (!seeps) {
         } else if (mode == PoreWater::Seepage::SlopeParallel) {
           // rho_w V_s (t.g) t: downhill along the segment, i = sin(theta) = |t.g|/|g|.
@@ -2060,7 +2070,7 @@ void Simulation::pore_pass() {
           bx += f * pw_dir_x_;
           by += f * pw_dir_y_;
         }
-        const double vx = p_.vx[i], vy = p_.vy[i];
+        const double vx = pvx[i], vy = pvy[i];
         // (c) drag, relative to still water
         const double c = drag * v;
         fx = bx - c * vx;
@@ -2070,8 +2080,8 @@ void Simulation::pore_pass() {
           dissipated += c * (vx * vx + vy * vy) * dt;
         }
       }
-      pore_fx_[i] = fx;
-      pore_fy_[i] = fy;
+      out_fx[i] = fx;
+      out_fy[i] = fy;
     }
     blk_pore_work_[b] = work;
     blk_pore_drag_[b] = dissipated;
