@@ -52,8 +52,9 @@ bool closest_point(const Walls& w, std::int32_t feature, double px, double py, d
 
 /// closest_point() for one point and several features: each segment's projection parameter
 /// is worked out once and kept for the next features (a vertex needs those of its two
-/// segments, which their interiors need too; a disk's candidates are sorted by feature, so
-/// neighbours follow each other). The same arithmetic, so the same bits.
+/// segments at most, which their interiors need too; a disk's candidates are sorted by
+/// feature, so neighbours follow each other). The same arithmetic, so the same bits
+/// (`Walls.ProbeAgreesWithTheFeatureRegionsExactly`).
 class PointProbe {
  public:
   PointProbe(const Walls& w, double px, double py)
