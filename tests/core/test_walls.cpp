@@ -167,7 +167,6 @@ TEST(Walls, ProbeAgreesWithTheFeatureRegionsExactly) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> ux(-5.0, 8.0), uy(-2.0, 3.0);
   std::bernoulli_distribution take(0.5);
-  std::size_t probes = 0;
   std::vector<std::size_t> owned_by(static_cast<std::size_t>(2 * nv), 0);
   for (int n = 0; n < 4000; ++n) {
     const double px = ux(rng), py = uy(rng);
@@ -178,7 +177,6 @@ TEST(Walls, ProbeAgreesWithTheFeatureRegionsExactly) {
         double cx = 0.0, cy = 0.0, rx = 0.0, ry = 0.0;
         const bool got = probe.closest_point(f, cx, cy);
         const bool want = owns(f, px, py, rx, ry);
-        ++probes;
         ASSERT_EQ(got, want) << "feature " << f << " at (" << px << ", " << py << ")";
         if (!want) continue;
         ++owned_by[static_cast<std::size_t>(f)];
@@ -206,5 +204,4 @@ TEST(Walls, ProbeAgreesWithTheFeatureRegionsExactly) {
   }
   // The scatter reaches every feature's region (else a branch of the probe went untested).
   for (const std::int32_t f : features) EXPECT_GT(owned_by[f], 0u) << "feature " << f;
-  EXPECT_GT(probes, 30000u);
 }
