@@ -22,7 +22,7 @@ struct Geometry {
 };
 
 inline Geometry geometry(double r1, double r2) {
-  const double r = std::fmin(r1, r2);
+  const double r = r1 < r2 ? r1 : r2;  // not std::fmin, whose NaN rule keeps SIMD loops scalar
   return {r, 2.0 * r, 2.0 / 3.0 * r * r * r};
 }
 
@@ -50,11 +50,10 @@ inline Failure update(const Params& p, const Geometry& g, State& s, double vn, d
   s.fs += p.ks * g.area * vt * dt;
   s.mb -= p.kn * g.inertia * wrel * dt;
   const double sigma = s.fn / g.area + std::abs(s.mb) * g.radius / g.inertia;
-  if (sigma > p.ten) return Failure::Tension;
   const double tau = std::abs(s.fs) / g.area;
   const double strength = p.coh - (s.fn / g.area) * p.tan_fa;
-  if (tau > strength) return Failure::Shear;
-  return Failure::None;
+  // Selections, no branches: the bond pass runs this in SIMD over bonds (Simulation::bond_pass).
+  return sigma > p.ten ? Failure::Tension : (tau > strength ? Failure::Shear : Failure::None);
 }
 
 /// Energy stored in the bond springs [J per m].

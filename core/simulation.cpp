@@ -1699,40 +1699,86 @@ void Simulation::build_bond_index() {
 
 void Simulation::bond_pass() {
   // Like pair_pass: each bond writes its own force and moments; particle_pass sums them.
-  const std::int64_t nb = static_cast<std::int64_t>(bonds_.size());
-  const double dt = dt_;
-  // A bond between two still disks keeps its state (no increment, it cannot fail anew).
+  // One flat loop per block of kBlock bonds, free of branches (the failure tests are
+  // selections), so that the compiler vectorises it, SIMD over bonds with gathers for the
+  // disks. The arithmetic per bond is that of the scalar loop it replaced.
+  const std::size_t nb = bonds_.size();
+  const std::int64_t nblk = static_cast<std::int64_t>(block_count(nb));
   const std::uint8_t* still = skip_valid_ && sleeping_ > 0 ? asleep_.data() : nullptr;
-  for_each_index(nb, nb >= s_.parallel_min, [&](std::int64_t k) {
-    const std::uint32_t i = bonds_.i[k], j = bonds_.j[k];
-    if (still != nullptr && still[i] == 2 && still[j] == 2) return;
-    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+  for_each_index(nblk, static_cast<std::int64_t>(nb) >= s_.parallel_min, [&](std::int64_t b) {
+    const std::size_t k0 = static_cast<std::size_t>(b) * kBlock;
+    bond_block(k0, std::min(nb, k0 + kBlock), still);
+  });
+}
+
+// Bonds [k0, k1) (paper eqs. 8-11, contact_bond.hpp): state, failure flag and outputs.
+void Simulation::bond_block(std::size_t k0, std::size_t k1, const std::uint8_t* still) {
+  // Local restrict pointers: through the member vectors the compiler would reload every
+  // data pointer after each store, and the vectoriser would not see that nothing aliases.
+  const double* __restrict x = p_.x.data(), * __restrict y = p_.y.data();
+  const double* __restrict vx = p_.vx.data(), * __restrict vy = p_.vy.data();
+  const double* __restrict w = p_.omega.data(), * __restrict rad = p_.radius.data();
+  const std::uint16_t* __restrict mat = p_.material.data();
+  const std::uint32_t* __restrict bi = bonds_.i.data(), * __restrict bj = bonds_.j.data();
+  const double* __restrict strength = bonds_.strength.data();
+  double* __restrict fn = bonds_.fn.data(), * __restrict fs = bonds_.fs.data(), * __restrict mb = bonds_.mb.data();
+  double* __restrict ofx = bonds_.out_fx.data(), * __restrict ofy = bonds_.out_fy.data();
+  double* __restrict omi = bonds_.out_mi.data(), * __restrict omj = bonds_.out_mj.data();
+  const PairParams* __restrict table = mat_.pairs().data();
+  const std::size_t nm = mat_.size();
+  // Row of the pair table per bond, first in a scalar loop: GCC cannot vectorise gathers of
+  // 16-bit material ids, and would leave the whole bond loop scalar.
+  std::array<std::uint32_t, kBlock> pair;
+  bool all_still = still != nullptr;
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::uint32_t i = bi[k], j = bj[k];
+    pair[k - k0] = static_cast<std::uint32_t>(mat[i] * nm + mat[j]);
+    all_still = all_still && still[i] == 2 && still[j] == 2;
+  }
+  // A bond between two still disks (v = omega = 0, sleep.cpp) would get no increment and
+  // give its stored outputs again: a block of such bonds is skipped. Inside a block they are
+  // computed with the rest (a selection there made GCC branch around the loop body).
+  if (all_still) return;
+  const double dt = dt_;
+  std::array<double, kBlock> code;  // bond::Failure of each bond (a byte store kept the loop scalar)
+#pragma omp simd
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::uint32_t i = bi[k], j = bj[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
-    const double ri = p_.radius[i], rj = p_.radius[j];
+    const double ri = rad[i], rj = rad[j];
     const double nx = dx / d, ny = dy / d;
     // Bond point in the middle of the gap (or overlap): lever arms from the two centres.
     const double ai = 0.5 * (d + ri - rj), aj = 0.5 * (d + rj - ri);
-    const double dvx = p_.vx[j] - p_.vx[i], dvy = p_.vy[j] - p_.vy[i];
+    const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
     const double vn = dvx * nx + dvy * ny;
-    const double vt = -dvx * ny + dvy * nx - (p_.omega[j] * aj + p_.omega[i] * ai);
-    const double wrel = p_.omega[i] - p_.omega[j];
-    bond::Params bp = bond_params(i, j);
-    bp.ten *= bonds_.strength[k];
-    bp.coh *= bonds_.strength[k];
+    const double vt = -dvx * ny + dvy * nx - (w[j] * aj + w[i] * ai);
+    const double wrel = w[i] - w[j];
+    // bond_params(i, j), with the bond's strength factor.
+    const PairParams& pp = table[pair[k - k0]];
+    bond::Params bp;
+    bp.kn = pp.pb_emod / (ri + rj);  // PFC: kn_bar = E_bar / L
+    bp.ks = bp.kn * pp.pb_inv_kratio;
+    bp.ten = pp.pb_ten * strength[k];
+    bp.coh = pp.pb_coh * strength[k];
+    bp.tan_fa = pp.pb_tan_fa;
     const bond::Geometry g = bond::geometry(ri, rj);
-    bond::State st{bonds_.fn[k], bonds_.fs[k], bonds_.mb[k]};
+    bond::State st{fn[k], fs[k], mb[k]};
     const bond::Failure f = bond::update(bp, g, st, vn, vt, wrel, dt);
-    bonds_.fn[k] = st.fn;
-    bonds_.fs[k] = st.fs;
-    bonds_.mb[k] = st.mb;
-    bonds_.failed[k] = static_cast<std::uint8_t>(f);
-    if (f != bond::Failure::None) st = bond::State{};  // a broken bond carries nothing
-    // Force on i: tension pulls i towards j (+n); shear along t.
-    bonds_.out_fx[k] = st.fn * nx - st.fs * ny;
-    bonds_.out_fy[k] = st.fn * ny + st.fs * nx;
-    bonds_.out_mi[k] = ai * st.fs + st.mb;
-    bonds_.out_mj[k] = aj * st.fs - st.mb;
-  });
+    fn[k] = st.fn;
+    fs[k] = st.fs;
+    mb[k] = st.mb;
+    code[k - k0] = static_cast<double>(f);
+    // A broken bond carries nothing. Force on i: tension pulls i towards j (+n); shear along t.
+    const bool live = f == bond::Failure::None;
+    const double sn = live ? st.fn : 0.0, ss = live ? st.fs : 0.0, sm = live ? st.mb : 0.0;
+    ofx[k] = sn * nx - ss * ny;
+    ofy[k] = sn * ny + ss * nx;
+    omi[k] = ai * ss + sm;
+    omj[k] = aj * ss - sm;
+  }
+  std::uint8_t* __restrict failed = bonds_.failed.data();
+  for (std::size_t k = k0; k < k1; ++k) failed[k] = static_cast<std::uint8_t>(code[k - k0]);
 }
 
 void Simulation::set_friction(MaterialTable materials) {

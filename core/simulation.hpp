@@ -300,6 +300,8 @@ class Simulation {
   /// Whether some wall has a velocity.
   [[nodiscard]] bool walls_move() const;
   void bond_pass();
+  /// Bonds [k0, k1) of bond_pass(); skipped if all join still disks (still[i] == 2; null: none).
+  void bond_block(std::size_t k0, std::size_t k1, const std::uint8_t* still);
   void ensure_pair_outputs();
   void pore_pass();
   [[nodiscard]] bond::Params bond_params(std::uint32_t i, std::uint32_t j) const;
