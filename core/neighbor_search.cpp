@@ -752,10 +752,16 @@ void Simulation::rebuild() {
             const double ex = wvx[k + 1] - ax, ey = wvy[k + 1] - ay;
             const double t01 = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
             const double dx = ax + t01 * ex - xi, dy = ay + t01 * ey - yi;
-            if (dx * dx + dy * dy >= reach * reach) continue;
-            feats.push_back(vertex_feature(k));
+            const double reach2 = reach * reach;
+            if (dx * dx + dy * dy >= reach2) continue;
+            // An end vertex only when it is itself within reach: the distance to it changes
+            // by at most the disk's displacement plus the walls' shift before the next build
+            // (< skin, rebuild_due()), so a vertex farther than r + skin cannot be touched.
+            // On a long segment a disk then tests one feature where it tested three.
+            if ((ax - xi) * (ax - xi) + (ay - yi) * (ay - yi) < reach2) feats.push_back(vertex_feature(k));
             feats.push_back(segment_feature(k));
-            feats.push_back(vertex_feature(k + 1));
+            const double bx = wvx[k + 1] - xi, by = wvy[k + 1] - yi;
+            if (bx * bx + by * by < reach2) feats.push_back(vertex_feature(k + 1));
           }
         }
         std::sort(feats.begin(), feats.end());
