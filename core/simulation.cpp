@@ -1645,10 +1645,16 @@ void Simulation::particle_pass_end(std::int64_t nr, std::int64_t r0, const doubl
 // ---------------------------------------------------------------------------------------
 // Parallel bonds
 
-bond::Params Simulation::bond_params(std::uint32_t i, std::uint32_t j) const {
-  const PairParams& pp = mat_.pair(p_.material[i], p_.material[j]);
-  const double kn = pp.pb_emod / (p_.radius[i] + p_.radius[j]);  // PFC: kn_bar = E_bar / L
+namespace {
+// The bond law's parameters of a pair of disks of radii ri, rj [m] (PFC 'linear pbond').
+[[gnu::always_inline]] inline bond::Params pbond_params(const PairParams& pp, double ri, double rj) {
+  const double kn = pp.pb_emod / (ri + rj);  // PFC: kn_bar = E_bar / L
   return {kn, kn * pp.pb_inv_kratio, pp.pb_ten, pp.pb_coh, pp.pb_tan_fa};
+}
+}  // namespace
+
+bond::Params Simulation::bond_params(std::uint32_t i, std::uint32_t j) const {
+  return pbond_params(mat_.pair(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j]);
 }
 
 std::size_t Simulation::install_bonds(double gap_m) {
@@ -1754,14 +1760,9 @@ void Simulation::bond_block(std::size_t k0, std::size_t k1, const std::uint8_t* 
     const double vn = dvx * nx + dvy * ny;
     const double vt = -dvx * ny + dvy * nx - (w[j] * aj + w[i] * ai);
     const double wrel = w[i] - w[j];
-    // bond_params(i, j), with the bond's strength factor.
-    const PairParams& pp = table[pair[k - k0]];
-    bond::Params bp;
-    bp.kn = pp.pb_emod / (ri + rj);  // PFC: kn_bar = E_bar / L
-    bp.ks = bp.kn * pp.pb_inv_kratio;
-    bp.ten = pp.pb_ten * strength[k];
-    bp.coh = pp.pb_coh * strength[k];
-    bp.tan_fa = pp.pb_tan_fa;
+    bond::Params bp = pbond_params(table[pair[k - k0]], ri, rj);
+    bp.ten *= strength[k];
+    bp.coh *= strength[k];
     const bond::Geometry g = bond::geometry(ri, rj);
     bond::State st{fn[k], fs[k], mb[k]};
     const bond::Failure f = bond::update(bp, g, st, vn, vt, wrel, dt);
