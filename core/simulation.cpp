@@ -570,7 +570,6 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
     const double* __restrict x = x_, * __restrict y = y_, * __restrict vx = vx_,
                              * __restrict vy = vy_, * __restrict w = om_, * __restrict rad = rad_,
                              * __restrict im = im_;
-    const std::uint16_t* __restrict mat = mat_p;
     const std::uint32_t* __restrict ii = ii_ + q0, * __restrict jj = jj_ + q0;
     double* __restrict ht = ht_ + q0, * __restrict hr = Rolling ? hr_ + q0 : nullptr,
                        * __restrict ofx = ofx_, * __restrict ofy = ofy_, * __restrict omi = omi_,
@@ -603,7 +602,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       k.r_min = std::min(ri, rj);
       k.r_sum = rsum;
       k.r_roll = ri * rj / rsum;
-      const PairParams& pp = params(mat[i], mat[j]);
+      const PairParams& pp = params(q);
       double h = touch ? ht[q] : 0.0;
       ContactForce c = law_force<L, E>(pp, k, h, dt);
       ht[q] = touch ? h : 0.0;
@@ -639,7 +638,6 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
   auto attract = [=](std::size_t q0, std::size_t q1, auto params, double* ofx_, double* ofy_) {
     const double* __restrict x = x_, * __restrict y = y_, * __restrict rad = rad_,
                              * __restrict im = im_;
-    const std::uint16_t* __restrict mat = mat_p;
     const std::uint32_t* __restrict ii = ii_ + q0, * __restrict jj = jj_ + q0;
     double* __restrict ofx = ofx_, * __restrict ofy = ofy_;
     const std::size_t m = q1 - q0;
@@ -651,7 +649,7 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
       const bool ok = d2 > 0.0 && im[i] + im[j] > 0.0;  // coincident or both fixed: nothing
       const double inv = 1.0 / std::sqrt(ok ? d2 : 1.0);
       double f0, inv_d0;
-      params(mat[i], mat[j], f0, inv_d0);
+      params(q, f0, inv_d0);
       const double gap = d2 * inv - rad[i] - rad[j];  // d - R_i - R_j
       const double f = ok ? attraction::force(f0, inv_d0, gap) * inv : 0.0;
       // Pulls i towards j (+n) and j towards i.
@@ -669,24 +667,28 @@ bool Simulation::pair_pass(std::uint64_t steps, TeamRun* run) {
                                  double* ofy, double* omi, double* omj, double* eblk) {
     double e_dash = 0.0, e_fric = 0.0, e_roll = 0.0;
     if (nm == 1) {
-      block(q0, q1, [&pp0](std::uint16_t, std::uint16_t) -> const PairParams& { return pp0; },
+      block(q0, q1, [&pp0](std::size_t) -> const PairParams& { return pp0; },
             ofx, ofy, omi, omj, e_dash, e_fric, e_roll);
       if (attract_on) {
         const double f0c = pp0.arr_f0, inv_d0c = pp0.arr_inv_d0;
-        attract(q0, q1, [=](std::uint16_t, std::uint16_t, double& f0, double& inv_d0) {
+        attract(q0, q1, [=](std::size_t, double& f0, double& inv_d0) {
           f0 = f0c;
           inv_d0 = inv_d0c;
         }, ofx, ofy);
       }
     } else {
-      block(q0, q1,
-            [table, nm](std::uint16_t a, std::uint16_t c) -> const PairParams& {
-              return table[a * nm + c];
-            },
+      // Row of the pair table per pair, first in a scalar loop: GCC cannot vectorise
+      // gathers of 16-bit material ids, and left the whole pair loop scalar (as in
+      // bond_block()).
+      std::array<std::uint32_t, kBlock> rows;
+      for (std::size_t q = q0; q < q1; ++q)
+        rows[q - q0] = static_cast<std::uint32_t>(mat_p[ii_[q]] * nm + mat_p[jj_[q]]);
+      const std::uint32_t* row = rows.data();
+      block(q0, q1, [table, row](std::size_t q) -> const PairParams& { return table[row[q]]; },
             ofx, ofy, omi, omj, e_dash, e_fric, e_roll);
       if (attract_on)
-        attract(q0, q1, [=](std::uint16_t a, std::uint16_t c, double& f0, double& inv_d0) {
-          const PairParams& pp = table[a * nm + c];
+        attract(q0, q1, [=](std::size_t q, double& f0, double& inv_d0) {
+          const PairParams& pp = table[row[q]];
           f0 = pp.arr_f0;
           inv_d0 = pp.arr_inv_d0;
         }, ofx, ofy);
