@@ -180,6 +180,9 @@ struct Grid {
   double x0 = 0.0, y0 = 0.0, h = 1.0;
   int nx = 1, ny = 1;
   std::vector<std::uint32_t> start, items;
+  // Scratch of build(), kept from build to build: allocated anew each time, the grid of a
+  // Malin slope (~10^4 cells) went through malloc and fresh pages at every sweep.
+  std::vector<std::uint32_t> cellof, fill;
 
   [[nodiscard]] int cx(double x) const {
     return std::clamp(static_cast<int>(std::floor((x - x0) / h)), 0, nx - 1);
@@ -191,7 +194,7 @@ struct Grid {
              const std::vector<char>& alive) {
     const std::size_t nc = static_cast<std::size_t>(nx) * ny;
     start.assign(nc + 1, 0);
-    std::vector<std::uint32_t> cellof(x.size());
+    cellof.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (!alive[i]) continue;
       cellof[i] = static_cast<std::uint32_t>(cy(y[i]) * nx + cx(x[i]));
@@ -199,7 +202,7 @@ struct Grid {
     }
     for (std::size_t c = 0; c < nc; ++c) start[c + 1] += start[c];
     items.resize(start[nc]);
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < x.size(); ++i)
       if (alive[i]) items[fill[cellof[i]]++] = static_cast<std::uint32_t>(i);
   }
