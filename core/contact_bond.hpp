@@ -52,7 +52,7 @@ inline Failure update(const Params& p, const Geometry& g, State& s, double vn, d
   const double sigma = s.fn / g.area + std::abs(s.mb) * g.radius / g.inertia;
   const double tau = std::abs(s.fs) / g.area;
   const double strength = p.coh - (s.fn / g.area) * p.tan_fa;
-  // Selections, no branches: the bond pass runs this in SIMD over bonds (Simulation::bond_pass).
+  // Selections, no branches: the bond pass runs this in SIMD over bonds (Simulation::bond_block).
   return sigma > p.ten ? Failure::Tension : (tau > strength ? Failure::Shear : Failure::None);
 }
 

@@ -741,7 +741,7 @@ void Simulation::rebuild() {
           continue;
         }
         const double xi = px[i], yi = py[i];
-        const double reach = pr[i] + skin;
+        const double reach = pr[i] + skin, reach2 = reach * reach;
         feats.clear();
         const double fx = (xi - wg.x0) / wg.h, fy = (yi - wg.y0) / wg.h;
         if (fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(wg.nx) && fy < static_cast<double>(wg.ny)) {
@@ -752,7 +752,6 @@ void Simulation::rebuild() {
             const double ex = wvx[k + 1] - ax, ey = wvy[k + 1] - ay;
             const double t01 = std::clamp(((xi - ax) * ex + (yi - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
             const double dx = ax + t01 * ex - xi, dy = ay + t01 * ey - yi;
-            const double reach2 = reach * reach;
             if (dx * dx + dy * dy >= reach2) continue;
             // An end vertex only when it is itself within reach: the distance to it changes
             // by at most the disk's displacement plus the walls' shift before the next build

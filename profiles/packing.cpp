@@ -180,8 +180,9 @@ struct Grid {
   double x0 = 0.0, y0 = 0.0, h = 1.0;
   int nx = 1, ny = 1;
   std::vector<std::uint32_t> start, items;
-  // Scratch of build(), kept from build to build: allocated anew each time, the grid of a
-  // Malin slope (~10^4 cells) went through malloc and fresh pages at every sweep.
+  // Scratch of build(), kept from build to build: allocated anew at every sweep, these
+  // arrays (one entry per cell of the slope's bounding box, one per disk) cost a Malin run
+  // ~8 % in memcpy and fresh pages (bench/RESULTS.md, 2026-12-25).
   std::vector<std::uint32_t> cellof, fill;
 
   [[nodiscard]] int cx(double x) const {
