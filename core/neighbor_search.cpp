@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 
+#include "core/omp_region.hpp"
 #include "core/simulation.hpp"
 
 namespace runout::core {
@@ -222,9 +223,7 @@ void Simulation::rebuild() {
   const std::size_t max_cells = std::max<std::size_t>(2 * n, 64);           // every cell numbered
   const std::size_t max_lines = std::max<std::size_t>(n, 64);               // compact
   const std::size_t max_compact_cells = std::max<std::size_t>(4 * n, 1024);  // compact
-#pragma omp parallel num_threads(nreq) if (nreq > 1)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+  in_team(nreq, [&](const int t, const int nt) {
     const std::size_t i0 = build_first(t, nt, n), i1 = build_first(t + 1, nt, n);
     {
       // Each thread reading what it drifted (min and max are exact in any order).
@@ -357,7 +356,7 @@ void Simulation::rebuild() {
                       [&] { build_sync_.arrive_and_wait(nt, [] {}); });
       bin();  // the disks this thread has just copied back
     }
-  }
+  });
   stats_.cell_size_m = g.h;
   stats_.grid_cells = static_cast<std::uint64_t>(g.cell_count());
   stats_.grid_compact = compact;
@@ -549,9 +548,7 @@ void Simulation::rebuild() {
   bool spilled = false;  // in place: some part outgrew its room
   std::size_t np = 0;
   scan_spilled_.assign(static_cast<std::size_t>(nthreads), 0);
-#pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+  in_team(nthreads, [&](const int t, const int nt) {
     auto first_row = [&](int u) { return build_first(u, nt, n); };
     const std::size_t i0 = first_row(t), i1 = first_row(t + 1);  // this thread's rows
     if (in_place) {
@@ -684,7 +681,7 @@ void Simulation::rebuild() {
     std::uint32_t* __restrict owner = next.i.data();
     for (std::size_t i = i0; i < i1; ++i)
       for (std::uint32_t q = rs[i]; q < rs[i + 1]; ++q) owner[q] = static_cast<std::uint32_t>(i);
-  }
+  });
   pairs_ = std::move(next);
   choose_pair_chunks();
 
@@ -727,10 +724,7 @@ void Simulation::rebuild() {
     // fixed disks then): it gets no candidates. set_wall_velocity() asks for a build when
     // they start to move.
     const std::uint8_t* __restrict no_walls = walls_move() ? nullptr : anc;
-#pragma omp parallel num_threads(nthreads)
-    {
-      const int t = omp_get_thread_num();
-      const int nt = omp_get_num_threads();
+    in_team(nthreads, [&](const int t, const int nt) {
       const std::size_t i0 = build_first(t, nt, n), i1 = build_first(t + 1, nt, n);
       WallList& out = t == 0 ? wnext : wall_parts_[t];
       if (t > 0) out.clear_candidates();
@@ -800,7 +794,7 @@ void Simulation::rebuild() {
         std::copy(out.hist_r.begin(), out.hist_r.end(), wnext.hist_r.begin() + o);
         std::copy(out.touching.begin(), out.touching.end(), wnext.touching.begin() + o);
       }
-    }
+    });
   }
   std::swap(wc_, wc_spare_);  // the old list becomes the spare
 
@@ -828,13 +822,12 @@ void Simulation::choose_pair_chunks() {
   const std::uint32_t* jj = pairs_.j.data();
   // On the threads only from 8 x parallel_min pairs: the loop took ~3 µs a build at 5k
   // disks (11.6k pairs) on one thread, about what a region costs on the 2-vCPU VM.
-#pragma omp parallel for schedule(static) if (static_cast<std::int64_t>(np) >= 8 * s_.parallel_min)
-  for (std::int64_t b = 0; b < nbi; ++b) {
+  for_each_index(nbi, static_cast<std::int64_t>(np) >= 8 * s_.parallel_min, [&](std::int64_t b) {
     std::uint32_t m = 0;
     const std::size_t q1 = std::min(np, static_cast<std::size_t>(b + 1) * kBlock);
     for (std::size_t q = static_cast<std::size_t>(b) * kBlock; q < q1; ++q) m = std::max(m, jj[q]);
     blk_jmax[b] = m;
-  }
+  });
   chunk_blocks_ = 0;  // none found: one thread
   for (std::int64_t cb = 1; cb <= kMaxChunkBlocks && chunk_blocks_ == 0; cb *= 2) {
     const std::size_t nchunk = (nblk + cb - 1) / cb;

@@ -17,6 +17,7 @@
 #include "core/contact_linear.hpp"
 #include "core/contact_rolling.hpp"
 #include "core/error.hpp"
+#include "core/omp_region.hpp"
 
 namespace runout::core {
 
@@ -45,22 +46,6 @@ void prefetch_lines(std::initializer_list<const double*> arrays, std::size_t i0,
     const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(a + i1 - 1);
     for (std::uintptr_t p = reinterpret_cast<std::uintptr_t>(a + i0) & ~(kLine - 1); p <= last; p += kLine)
       __builtin_prefetch(reinterpret_cast<const void*>(p), Write ? 1 : 0, 3);
-  }
-}
-
-// Calls body(k) for k = 0 .. n-1: on the OpenMP team when `parallel`, else in a plain loop.
-// Not 'omp parallel for if (parallel)': a region entered with a false if-clause still ends
-// in libgomp's team barrier, which makes a futex system call (strace: 3 per step, one per
-// region), 1.5-2.5 us each on a shared VM. That was most of a small scene's step (4.5 of
-// 5 us for 24 disks), and made HardCases.PackedColumnDoesNotCreepOverAMillionSteps take
-// 8-19 s. The same body runs in the same order either way, so results do not change.
-template <class F>
-inline void for_each_index(std::int64_t n, bool parallel, F&& body) {
-  if (parallel) {
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) body(k);
-  } else {
-    for (std::int64_t k = 0; k < n; ++k) body(k);
   }
 }
 
@@ -420,7 +405,7 @@ void Simulation::drift() {
   };
   const auto blk = static_cast<std::int64_t>(kBlock);
   double v2max = 0.0;
-  const bool parallel = n >= s_.parallel_min;  // see for_each_index()
+  const bool parallel = n >= s_.parallel_min && omp_get_max_threads() > 1;  // see for_each_index()
   if (parallel && team_chunks(omp_get_max_threads())) {
     // Each thread the disks whose particle pass it did in the last step (team_share()),
     // in blocks, with stealing (TeamQueue; the largest speed is the same in any order).
